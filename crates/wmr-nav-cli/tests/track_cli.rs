@@ -52,7 +52,7 @@ fn json_has_the_contract_fields_and_out_writes_log_and_summary() {
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
     assert!(header.starts_with("t,x_ref,y_ref,theta_ref,v_ref,omega_ref,x,y,theta"));
-    assert_eq!(lines.count(), 801, "one row per 100 ms sample over 80 s");
+    assert_eq!(lines.count(), 811, "one row per 100 ms sample over 81 s");
     let summary: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("run/summary.json")).unwrap(),
     )

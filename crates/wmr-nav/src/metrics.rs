@@ -3,9 +3,10 @@
 //! Integrals are sums over the controller samples times the sample period (rectangle rule).
 //! Velocity errors compare the true velocities with the reference v_r, w_r.
 //!
-//! A reference can ask for more than the robot can do: the eights start at full speed from a
-//! robot at rest, and their w_r jumps where the circles meet; under the acceleration limits no
-//! controller follows there, and those transients dominate the whole-run RMS on a fast reference.
+//! A reference can ask for more than the robot can do: (35)-(36) start at full speed from a
+//! robot at rest, and w_r jumps where the circles meet; under the acceleration limits no
+//! controller follows there, and on a fast reference (`figure8-fast-raw`) those transients
+//! dominate the whole-run RMS.
 //! [`Metrics::rms_position_error_feasible_m`] therefore also gives the RMS over the samples more
 //! than [`SETTLE_S`] after any such infeasible step of the reference.
 
@@ -76,7 +77,9 @@ impl Metrics {
         let mut m = Metrics { samples: n as u64, ..Default::default() };
         let (mut sp, mut sh, mut sv, mut sw, mut se, mut so) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         let mut prev_vd: Option<[f64; 2]> = None;
-        let (mut prev_ref, mut last_jump) = ([0.0f64; 2], 0.0f64);
+        // The robot starts at rest: a reference that starts moving faster than the limits allow is
+        // a step at t = 0.
+        let (mut prev_ref, mut last_jump) = ([0.0f64; 2], f64::NEG_INFINITY);
         let (mut sf, mut nf) = (0.0, 0usize);
         let (dv_max, dw_max) = (log.limits.a_max * dt * 1.5, log.limits.alpha_max * dt * 1.5);
         for r in &log.records {
@@ -167,5 +170,33 @@ mod tests {
         assert_relative_eq!(m.chattering_v, 1.8, epsilon = 1e-12);
         assert_relative_eq!(m.control_effort_v, 0.5 * (0.04 + 4.0), epsilon = 1e-12);
         assert_eq!(m.saturation_count, 1);
+    }
+
+    /// The after-transient RMS leaves out the 5 s after a reference step the limits do not allow
+    /// (a start at full speed counts), and nothing when the reference ramps up feasibly.
+    #[test]
+    fn after_transient_rms_skips_only_infeasible_steps() {
+        let log_with = |speed: &dyn Fn(f64) -> f64| {
+            let records = (0..200)
+                .map(|i| {
+                    let t = f64::from(i) * 0.1;
+                    // Error 1 m for the first 5 s, 0.1 m after.
+                    let e = if t <= 5.0 { 1.0 } else { 0.1 };
+                    SampleRecord {
+                        t,
+                        ref_pose: [e, 0.0, 0.0],
+                        ref_vel: [speed(t), 0.0],
+                        ..Default::default()
+                    }
+                })
+                .collect();
+            Log { dt_control: 0.1, records, ..Default::default() }
+        };
+        let step = Metrics::of(&log_with(&|_| 0.5));
+        assert_relative_eq!(step.rms_position_error_feasible_m, 0.1, epsilon = 1e-12);
+        // 0.02 m/s per sample: within 0.3 m/s^2 x 0.1 s.
+        let ramp = Metrics::of(&log_with(&|t: f64| (0.2 * t).min(0.5)));
+        assert_relative_eq!(ramp.rms_position_error_feasible_m, ramp.rms_position_error_m);
+        assert!(ramp.rms_position_error_m > 0.5);
     }
 }

@@ -42,12 +42,32 @@ fn every_controller_converges_from_an_offset() {
     }
 }
 
-/// Under a wrong model, a payload, disturbances and noise, adaptation pays off once the
-/// infeasible transients of the reference have passed.
+/// The goal on the fast eight: under a wrong model, a payload, disturbances and noise
+/// together, TSK's whole-run RMS position error is at most half the kinematic law's and at most
+/// 0.8 of inverse dynamics'.
 #[test]
-fn tsk_beats_the_baselines_under_all_after_transients() {
+fn tsk_beats_the_baselines_under_all() {
     let cfg = TrackConfig::default();
-    let f = |k| metrics(Figure8::fast(), k, Scenario::All, &cfg).rms_position_error_feasible_m;
+    let f = |k| metrics(Figure8::fast(), k, Scenario::All, &cfg).rms_position_error_m;
+    let (tsk, kin, id) =
+        (f(ControllerKind::Tsk), f(ControllerKind::Kinematic), f(ControllerKind::InverseDynamics));
+    assert!(tsk < 0.5 * kin && tsk < 0.8 * id, "tsk {tsk} kinematic {kin} inverse-dynamics {id}");
+}
+
+/// On the raw fast eight (full speed from rest, w_r jumps at the junctions) the infeasible
+/// transients are the same for every controller and dominate the whole run; after them the
+/// adaptive controller's advantage is the same as on the feasible eight.
+#[test]
+fn raw_fast_eight_transients_are_common_to_all_controllers() {
+    let cfg = TrackConfig::default();
+    let m = |k| metrics(Figure8::fast_raw(), k, Scenario::Nominal, &cfg);
+    let all: Vec<Metrics> = ControllerKind::ALL.into_iter().map(m).collect();
+    let peaks: Vec<f64> = all.iter().map(|m| m.max_position_error_m).collect();
+    assert!(peaks.iter().all(|&p| p > 0.1), "peaks {peaks:?}");
+    let spread =
+        peaks.iter().cloned().fold(0.0, f64::max) / peaks.iter().cloned().fold(1.0, f64::min);
+    assert!(spread < 1.01, "peaks {peaks:?}");
+    let f = |k| metrics(Figure8::fast_raw(), k, Scenario::All, &cfg).rms_position_error_feasible_m;
     let (tsk, kin, id) =
         (f(ControllerKind::Tsk), f(ControllerKind::Kinematic), f(ControllerKind::InverseDynamics));
     assert!(tsk < 0.5 * kin && tsk < 0.8 * id, "tsk {tsk} kinematic {kin} inverse-dynamics {id}");
@@ -73,7 +93,9 @@ fn scenarios_change_what_they_say() {
     let last = log.records.last().unwrap().plant_k12;
     assert!((last[0] / first[0] - 1.8).abs() < 1e-12 && (last[1] / first[1] - 1.5).abs() < 1e-12);
     let change = log.records.iter().position(|r| r.plant_k12 != first).unwrap();
-    assert!((log.records[change].t - 40.1).abs() < 1e-9, "payload at {}", log.records[change].t);
+    // Half-way through the 81 s run, seen at the next controller sample.
+    let at = log.records[change].t;
+    assert!((at - 40.6).abs() < 1e-9, "payload at {at}");
     let log =
         run(&Figure8::fast(), "f", ControllerKind::Kinematic, Scenario::Mismatch, &cfg).unwrap();
     assert_eq!(log.records[0].plant_k12, [0.5338, 0.2168]);

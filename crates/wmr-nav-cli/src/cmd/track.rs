@@ -15,8 +15,9 @@ use wmr_nav::traj::{load_csv, Figure8, Trajectory};
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The reference: `figure8` (the paper's eight, 240 s), `figure8-fast` (20 s per circle, two
-    /// eights, 80 s), or a CSV file with columns t,x,y,theta,v,omega.
-    #[arg(long, value_name = "figure8|figure8-fast|FILE.csv")]
+    /// eights, from rest, curvature-continuous junctions, 81 s), `figure8-fast-raw` (the same at
+    /// full speed from t = 0 with w_r jumps, 80 s), or a CSV file with columns t,x,y,theta,v,omega.
+    #[arg(long, value_name = "figure8|figure8-fast|figure8-fast-raw|FILE.csv")]
     pub trajectory: String,
     /// Dynamic controller: kinematic, inverse-dynamics or tsk.
     #[arg(long, default_value = "tsk")]
@@ -52,10 +53,9 @@ pub fn load_track_config(g: &GlobalArgs) -> anyhow::Result<TrackConfig> {
 
 /// A trajectory by name or CSV path.
 pub fn trajectory(name: &str) -> anyhow::Result<Box<dyn Trajectory>> {
-    Ok(match name {
-        "figure8" => Box::new(Figure8::paper()),
-        "figure8-fast" => Box::new(Figure8::fast()),
-        path => Box::new(load_csv(Path::new(path))?),
+    Ok(match Figure8::named(name) {
+        Some(f) => Box::new(f),
+        None => Box::new(load_csv(Path::new(name))?),
     })
 }
 

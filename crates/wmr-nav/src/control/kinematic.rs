@@ -10,15 +10,17 @@ use serde::{Deserialize, Serialize};
 
 /// Gains of the kinematic law (5), shared by every dynamic controller.
 ///
-/// The defaults (2, 32, 10) are the best of the kinematic-only sweep of `wmr-nav bench tracking`
+/// The defaults (3, 32, 10) are the best of the kinematic-only sweep of `wmr-nav bench tracking`
 /// on the fast eight (lowest worst-case RMS position error over the nominal, mismatch and payload
-/// plants, among the gains that converge from the offset start). Kanayama's (10, 64, 16) track the
+/// plants, among the gains that converge from the offset start and complete the navigation
+/// mission of Example 2 on the built-in floor). Larger a1 (5) tracks the eight better still but
+/// fails the mission. Kanayama's (10, 64, 16) track the
 /// paper's slow eight well but are unstable on the fast one with this plant and a 100 ms sample:
 /// a1 = 10 1/s is too fast a loop for the 0.26 s velocity lag of (6) plus the zero-order hold.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct KinematicGains {
-    /// a1, gain on the longitudinal error e1, 1/s. Default 2.
+    /// a1, gain on the longitudinal error e1, 1/s. Default 3.
     pub a1: f64,
     /// a2, gain on the lateral error e2 (multiplied by v_r), 1/m^2. Default 32.
     pub a2: f64,
@@ -36,7 +38,7 @@ pub struct KinematicGains {
 
 impl Default for KinematicGains {
     fn default() -> Self {
-        Self { a1: 2.0, a2: 32.0, a3: 10.0, rest_speed: 0.01 }
+        Self { a1: 3.0, a2: 32.0, a3: 10.0, rest_speed: 0.01 }
     }
 }
 

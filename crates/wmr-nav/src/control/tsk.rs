@@ -23,8 +23,10 @@
 //!   (29) cancel exactly (no Gamma in the law, because Gamma sits inside the traces of (24)).
 //!   Discrete time: integrated by Euler at the sample period; the error measured at sample k is
 //!   the result of the regressors (w, V_delta, V_ddelta) applied over the previous sample, so those
-//!   are the ones used. Adaptation is frozen on samples after a saturated command (anti-windup:
-//!   the error then reflects the limits, not the model) and, optionally, inside a dead zone.
+//!   are the ones used. Adaptation is frozen on samples after a saturated command and for
+//!   `saturation_hold` (1 s) after it (anti-windup: the error then reflects the limits, not the
+//!   model; without the hold the estimates drift on every rate-limited turn) and, optionally,
+//!   inside a dead zone.
 //! - **Projection.** After each update, every rule's B^i has its diagonal clamped to
 //!   [b_min, b_max] times the nominal 1/k1, 1/k2 (positive, as the nominal) and its off-diagonal
 //!   to +-b_off sqrt(b11_min b22_min) with b_off < 1; the blended B-hat is a convex combination, so
@@ -99,6 +101,14 @@ pub struct TskParams {
     pub b_off: f64,
     /// Bound on |A^i_jk - A^i_jk(0)|, 1/s. Default 10.
     pub a_bound: f64,
+    /// How long adaptation stays frozen after a saturated command, s: the plant is still
+    /// answering the limited command for a few of its time constants (k1/k4, k2/k6 are about
+    /// 0.25 s), so its velocity error then says as little about the model as during saturation.
+    /// Default 1 (four time constants). Without it (0) the angular estimates drift with every
+    /// rate-limited turn of a navigation mission (B-hat_22 from 3.99 to 3.0 over 180 s on
+    /// willow-full with the nominal plant, whose true value is 3.99) until a turn overshoots into
+    /// a heading oscillation; with it they stay within 3 % over the whole 595 s run.
+    pub saturation_hold: f64,
     /// Adaptation on (false: the rules keep their initial consequents). Default true.
     pub adapt: bool,
     /// Dead zone of the adaptation: no update while max(|e_v1|, |e_v2|) is at most this (units of
@@ -122,6 +132,7 @@ impl Default for TskParams {
             b_max: 4.0,
             b_off: 0.5,
             a_bound: 10.0,
+            saturation_hold: 1.0,
             adapt: true,
             dead_zone: 0.0,
         }
@@ -153,6 +164,7 @@ impl TskParams {
             ("kv", self.kv[1]),
             ("boundary_layer", self.boundary_layer),
             ("dead_zone", self.dead_zone),
+            ("saturation_hold", self.saturation_hold),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(ControlError::InvalidGain { name, value: v });
@@ -204,6 +216,8 @@ pub struct Tsk {
     last: Option<Applied>,
     last_v: [f64; 2],
     blended: [f64; 8],
+    /// Time left before adaptation resumes after a saturated command, s.
+    hold_left: f64,
     v_bound: [f64; 2],
     a_bound: [f64; 2],
 }
@@ -237,6 +251,7 @@ impl Tsk {
             last: None,
             last_v: [0.0; 2],
             blended: [0.0; 8],
+            hold_left: 0.0,
             v_bound: [4.0 * limits.v_max, 4.0 * limits.omega_max],
             a_bound: [2.0 * limits.a_max, 2.0 * limits.alpha_max],
         };
@@ -363,7 +378,11 @@ impl DynamicController for Tsk {
         if let (true, true, Some(reg)) = (self.p.adapt, meas_ok, self.last) {
             // Anti-windup: a saturated command did not act as (19) meant, so the error it left says
             // nothing about the model; and errors inside the dead zone are left to the robust term.
-            if !reg.saturated && e[0].abs().max(e[1].abs()) > self.p.dead_zone {
+            if reg.saturated {
+                self.hold_left = self.p.saturation_hold;
+            } else if self.hold_left > 1e-9 {
+                self.hold_left -= dt;
+            } else if e[0].abs().max(e[1].abs()) > self.p.dead_zone {
                 self.adapt(e, &reg, dt);
             }
         }
@@ -403,6 +422,7 @@ impl DynamicController for Tsk {
         self.limiter.reset();
         self.last = None;
         self.last_v = [0.0; 2];
+        self.hold_left = 0.0;
         let (a, b) = (self.a0, self.b0);
         self.blended = [a[0][0], a[0][1], a[1][0], a[1][1], b[0][0], b[0][1], b[1][0], b[1][1]];
     }

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 use wmr_nav::control::ControllerKind;
+use wmr_nav::mission::Mission;
 
 /// Options of `wmr-nav bench navigation`.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -36,6 +37,32 @@ fn maps() -> Vec<(String, crate::common::MapArgs)> {
     out
 }
 
+/// The benchmark's missions, the built-in floor first: (map file name, mission, setup time in
+/// ms). Each has an obstacle closing a corridor of its first plan.
+///
+/// # Errors
+/// A map that does not load or has no two far-apart free places.
+pub fn missions(g: &GlobalArgs, cfg: &ConfigFile) -> anyhow::Result<Vec<(String, Mission, f64)>> {
+    let mut out = Vec::new();
+    for (spec, map_args) in maps() {
+        let demo_args = crate::cmd::demo::Args {
+            out: PathBuf::new(),
+            map: (spec != wmr_nav::map::floor::FLOOR_SPEC).then(|| spec.clone()),
+            start: None,
+            goal: None,
+            map_args,
+        };
+        let t0 = Instant::now();
+        let mission = crate::cmd::demo::example2_mission(g, &demo_args, cfg)?;
+        let setup_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let name = std::path::Path::new(&spec)
+            .file_name()
+            .map_or(spec.clone(), |n| n.to_string_lossy().to_string());
+        out.push((name, mission, setup_ms));
+    }
+    Ok(out)
+}
+
 /// Runs the benchmark.
 pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
     let cfg = ConfigFile::load(g.config.as_deref())?;
@@ -55,20 +82,7 @@ pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
             "plan ms"
         );
     }
-    for (spec, map_args) in maps() {
-        let demo_args = crate::cmd::demo::Args {
-            out: PathBuf::new(),
-            map: (spec != wmr_nav::map::floor::FLOOR_SPEC).then(|| spec.clone()),
-            start: None,
-            goal: None,
-            map_args,
-        };
-        let t0 = Instant::now();
-        let mission = crate::cmd::demo::example2_mission(g, &demo_args, &cfg)?;
-        let setup_ms = t0.elapsed().as_secs_f64() * 1e3;
-        let name = std::path::Path::new(&spec)
-            .file_name()
-            .map_or(spec.clone(), |n| n.to_string_lossy().to_string());
+    for (name, mission, setup_ms) in missions(g, &cfg)? {
         for kind in [ControllerKind::Kinematic, ControllerKind::Tsk] {
             let mut m = mission.clone();
             m.params.controller = kind;

@@ -21,14 +21,10 @@ pub struct Args {
     pub no_sweep: bool,
 }
 
-const TRAJECTORIES: [&str; 2] = ["figure8", "figure8-fast"];
+const TRAJECTORIES: [&str; 3] = ["figure8", "figure8-fast", "figure8-fast-raw"];
 
 fn traj(name: &str) -> Figure8 {
-    if name == "figure8" {
-        Figure8::paper()
-    } else {
-        Figure8::fast()
-    }
+    Figure8::named(name).unwrap_or_else(Figure8::paper)
 }
 
 struct Row {
@@ -55,46 +51,60 @@ fn rows(cfg: &TrackConfig) -> anyhow::Result<Vec<Row>> {
         .collect()
 }
 
+/// Whether Example 2 succeeds with a gain set (kinematic-only): every mission of
+/// `bench navigation` reaches its goal without a collision.
+#[derive(Debug, Clone, PartialEq)]
+enum MissionCheck {
+    /// Not run: a better admissible set was found first.
+    NotRun,
+    Passed,
+    /// Failed on this map.
+    Failed(String),
+}
+
 struct SweepPoint {
     gains: [f64; 3],
     nominal: f64,
     mismatch: f64,
     payload: f64,
     offset_final: f64,
-    /// Example 2 on the built-in floor with these gains (kinematic-only) reaches the goal without
-    /// a collision.
-    mission_ok: bool,
+    mission: MissionCheck,
 }
 
 impl SweepPoint {
     fn worst(&self) -> f64 {
         self.nominal.max(self.mismatch).max(self.payload)
     }
+    fn converges(&self) -> bool {
+        self.offset_final < 5e-3
+    }
     fn admissible(&self) -> bool {
-        self.offset_final < 5e-3 && self.mission_ok
+        self.converges() && self.mission == MissionCheck::Passed
+    }
+    fn note(&self) -> String {
+        let mut n = Vec::new();
+        if !self.converges() {
+            n.push("offset does not converge".to_string());
+        }
+        match &self.mission {
+            MissionCheck::Failed(map) => n.push(format!("Example 2 fails on {map}")),
+            MissionCheck::NotRun if self.converges() => n.push("missions not run".into()),
+            _ => {}
+        }
+        if n.is_empty() {
+            String::new()
+        } else {
+            format!("  ({})", n.join("; "))
+        }
     }
 }
 
 /// The kinematic-only sweep on figure8-fast: RMS position error under nominal, mismatch and
-/// payload, the final error from the offset start, and whether the navigation mission of
-/// Example 2 (0.3 m/s, rounded 90-degree corners) still succeeds with the gains.
-fn sweep(cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
-    let g = crate::common::GlobalArgs { json: false, config: None, seed: None };
-    let nav = crate::cmd::navigate::Args {
-        map: wmr_nav::map::floor::FLOOR_SPEC.to_string(),
-        start: None,
-        goal: None,
-        world: None,
-        controller: Some("kinematic".into()),
-        scenario: None,
-        cost: None,
-        out: None,
-        map_args: crate::common::MapArgs::default(),
-    };
-    let mut mission =
-        crate::cmd::navigate::mission_from(&g, &nav, &crate::config::ConfigFile::default())?;
-    mission.params.obstacles = crate::cmd::demo::floor_obstacles();
-    mission.track = cfg.clone();
+/// payload, and the final error from the offset start, for every gain set; then, best first
+/// among the sets that converge from the offset, the navigation missions of `bench navigation`
+/// (0.3 m/s, the built-in floor and the real maps of the data folder) with the gains, until a set
+/// passes them all: the best admissible set.
+fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
     let mut grid = Vec::new();
     for a1 in [0.5, 1.0, 2.0, 3.0, 5.0, 10.0] {
         for a2 in [8.0, 16.0, 32.0, 64.0] {
@@ -103,32 +113,59 @@ fn sweep(cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
             }
         }
     }
-    grid.into_par_iter()
+    let with = |g: [f64; 3]| {
+        let mut c = cfg.clone();
+        c.kinematic = KinematicGains { a1: g[0], a2: g[1], a3: g[2], ..cfg.kinematic };
+        c
+    };
+    let mut points = grid
+        .into_par_iter()
         .map(|g| {
-            let mut c = cfg.clone();
-            c.kinematic = KinematicGains { a1: g[0], a2: g[1], a3: g[2], ..cfg.kinematic };
+            let c = with(g);
             let m = |s| -> anyhow::Result<Metrics> {
-                Ok(Metrics::of(&wmr_nav::sim::run(
-                    &Figure8::fast(),
-                    "figure8-fast",
-                    ControllerKind::Kinematic,
-                    s,
-                    &c,
-                )?))
+                let f = Figure8::fast();
+                let log = wmr_nav::sim::run(&f, "figure8-fast", ControllerKind::Kinematic, s, &c)?;
+                Ok(Metrics::of(&log))
             };
-            let mut mi = mission.clone();
-            mi.track.kinematic = c.kinematic;
-            let r = wmr_nav::mission::run(&mi, |_| {})?;
             Ok(SweepPoint {
-                mission_ok: r.reached_goal && r.collisions == 0,
                 gains: g,
                 nominal: m(Scenario::Nominal)?.rms_position_error_m,
                 mismatch: m(Scenario::Mismatch)?.rms_position_error_m,
                 payload: m(Scenario::Payload)?.rms_position_error_m,
                 offset_final: m(Scenario::Offset)?.final_position_error_m,
+                mission: MissionCheck::NotRun,
             })
         })
-        .collect()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let quiet = GlobalArgs { json: false, config: g.config.clone(), seed: g.seed };
+    let file = crate::config::ConfigFile::load(g.config.as_deref())?;
+    let missions = crate::cmd::bench::navigation::missions(&quiet, &file)?;
+    let mut order: Vec<usize> = (0..points.len()).filter(|&i| points[i].converges()).collect();
+    order.sort_by(|&a, &b| points[a].worst().total_cmp(&points[b].worst()));
+    for i in order {
+        let c = with(points[i].gains);
+        let failed: Vec<String> = missions
+            .par_iter()
+            .map(|(name, m, _)| -> anyhow::Result<Option<String>> {
+                let mut m = m.clone();
+                m.track = c.clone();
+                m.params.controller = ControllerKind::Kinematic;
+                let r = wmr_nav::mission::run(&m, |_| {})?;
+                Ok((!(r.reached_goal && r.collisions == 0)).then(|| name.clone()))
+            })
+            .collect::<anyhow::Result<Vec<_>>>()?
+            .into_iter()
+            .flatten()
+            .collect();
+        match failed.first() {
+            None => {
+                points[i].mission = MissionCheck::Passed;
+                break;
+            }
+            Some(name) => points[i].mission = MissionCheck::Failed(name.clone()),
+        }
+    }
+    Ok(points)
 }
 
 /// Mean cost of one TSK step, ns, over many calls with varying inputs.
@@ -170,7 +207,6 @@ fn find<'a>(rows: &'a [Row], t: &str, s: Scenario, c: ControllerKind) -> &'a Met
 fn goals(rows: &[Row], step_ns: f64) -> Vec<Value> {
     use ControllerKind::{InverseDynamics as Id, Kinematic as Kin, Tsk as T};
     let rms = |t, s, c| find(rows, t, s, c).rms_position_error_m;
-    let feas = |t, s, c| find(rows, t, s, c).rms_position_error_feasible_m;
     let mut g = vec![];
     let mut goal = |name: &str, value: f64, limit: f64| {
         g.push(json!({ "goal": name, "value": value, "limit": limit, "met": value <= limit }));
@@ -195,16 +231,6 @@ fn goals(rows: &[Row], step_ns: f64) -> Vec<Value> {
         rms("figure8-fast", Scenario::All, T) / rms("figure8-fast", Scenario::All, Id),
         0.8,
     );
-    goal(
-        "figure8-fast/all, after transients: tsk RMS / kinematic RMS <= 0.5",
-        feas("figure8-fast", Scenario::All, T) / feas("figure8-fast", Scenario::All, Kin),
-        0.5,
-    );
-    goal(
-        "figure8-fast/all, after transients: tsk RMS / inverse-dynamics RMS <= 0.8",
-        feas("figure8-fast", Scenario::All, T) / feas("figure8-fast", Scenario::All, Id),
-        0.8,
-    );
     for t in TRAJECTORIES {
         for c in ControllerKind::ALL {
             goal(
@@ -218,16 +244,37 @@ fn goals(rows: &[Row], step_ns: f64) -> Vec<Value> {
     g
 }
 
+/// The same ratios on the raw fast eight (not goals): whole run, and after its infeasible steps.
+fn raw_comparisons(rows: &[Row]) -> Vec<Value> {
+    use ControllerKind::{InverseDynamics as Id, Kinematic as Kin, Tsk as T};
+    let t = "figure8-fast-raw";
+    let m = |c| find(rows, t, Scenario::All, c);
+    let mut out = vec![];
+    for (what, f) in [
+        ("whole run", (|m: &Metrics| m.rms_position_error_m) as fn(&Metrics) -> f64),
+        ("after transients", |m: &Metrics| m.rms_position_error_feasible_m),
+    ] {
+        for (base, c) in [("kinematic", Kin), ("inverse-dynamics", Id)] {
+            out.push(json!({
+                "comparison": format!("{t}/all, {what}: tsk RMS / {base} RMS"),
+                "value": f(m(T)) / f(m(c)),
+            }));
+        }
+    }
+    out
+}
+
 /// Runs the benchmark.
 pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let cfg = load_track_config(g)?;
     let t0 = Instant::now();
     let rows = rows(&cfg)?;
     let batch_s = t0.elapsed().as_secs_f64();
-    let sweep = if a.no_sweep { Vec::new() } else { sweep(&cfg)? };
+    let sweep = if a.no_sweep { Vec::new() } else { sweep(g, &cfg)? };
     let step_ns = tsk_step_ns(&cfg)?;
     let speedup = sim_speedup(&cfg)?;
     let goals = goals(&rows, step_ns);
+    let comparisons = raw_comparisons(&rows);
     let best =
         sweep.iter().filter(|p| p.admissible()).min_by(|a, b| a.worst().total_cmp(&b.worst()));
 
@@ -249,7 +296,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             .map(|p| {
                 json!({ "a1": p.gains[0], "a2": p.gains[1], "a3": p.gains[2],
                     "rms_nominal_m": p.nominal, "rms_mismatch_m": p.mismatch, "rms_payload_m": p.payload,
-                    "worst_rms_m": p.worst(), "offset_final_m": p.offset_final, "offset_converges": p.offset_final < 5e-3, "mission_ok": p.mission_ok, "admissible": p.admissible() })
+                    "worst_rms_m": p.worst(), "offset_final_m": p.offset_final, "offset_converges": p.converges(),
+                    "missions": match &p.mission { MissionCheck::NotRun => Value::Null, MissionCheck::Passed => "passed".into(), MissionCheck::Failed(m) => format!("failed on {m}").into() },
+                    "admissible": p.admissible() })
             })
             .collect();
         let k = cfg.kinematic;
@@ -265,6 +314,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
                 "sim_speedup": speedup,
                 "batch_wall_s": batch_s,
                 "goals": goals,
+                "raw_comparisons": comparisons,
             })
         );
         return Ok(ExitCode::SUCCESS);
@@ -275,7 +325,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     println!("RMS* = RMS over samples more than {} s after the reference stepped faster than the limits allow.",
         wmr_nav::metrics::SETTLE_S);
     println!(
-        "{:13} {:12} {:17} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>5}",
+        "{:16} {:12} {:17} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>5}",
         "trajectory",
         "scenario",
         "controller",
@@ -292,7 +342,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     for r in &rows {
         let m = &r.m;
         println!(
-            "{:13} {:12} {:17} {:9.3} {:9.3} {:9.3} {:9.3} {:9.3} {:9.3} {:8.3} {:8.3} {:5}",
+            "{:16} {:12} {:17} {:9.3} {:9.3} {:9.3} {:9.3} {:9.3} {:9.3} {:8.3} {:8.3} {:5}",
             r.trajectory,
             r.scenario.name(),
             r.controller.name(),
@@ -328,12 +378,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
                 p.mismatch * 1e3,
                 p.payload * 1e3,
                 p.offset_final * 1e3,
-                match (p.offset_final < 5e-3, p.mission_ok) {
-                    (true, true) => "",
-                    (false, true) => "  (offset does not converge)",
-                    (true, false) => "  (Example 2 fails)",
-                    (false, false) => "  (offset does not converge; Example 2 fails)",
-                }
+                p.note()
             );
         }
         if let Some(b) = best {
@@ -353,6 +398,14 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             g["goal"].as_str().unwrap_or(""),
             g["value"].as_f64().unwrap_or(f64::NAN),
             g["limit"]
+        );
+    }
+    println!("\nFor comparison, the raw fast eight (full speed from rest, w_r jumps; not goals):");
+    for c in &comparisons {
+        println!(
+            "  {} : {:.4}",
+            c["comparison"].as_str().unwrap_or(""),
+            c["value"].as_f64().unwrap_or(f64::NAN)
         );
     }
     Ok(ExitCode::SUCCESS)
