@@ -474,6 +474,28 @@ mod tests {
         );
     }
 
+    /// After a saturated command adaptation waits `saturation_hold`, then resumes.
+    #[test]
+    fn adaptation_holds_after_saturation() {
+        let p = TskParams { saturation_hold: 0.3, ..TskParams::default() };
+        let mut c = Tsk::new(p, DynParams::PIONEER_2008, Limits::default()).unwrap();
+        let far = ControlInput { v_c: [0.7, 0.0], v_c_dot: [0.0; 2], v_meas: [0.0; 2], dt: 0.1 };
+        assert!(c.command(&far).saturated);
+        let near =
+            ControlInput { v_c: [0.03, 0.0], v_c_dot: [0.0; 2], v_meas: [0.031, 0.0], dt: 0.1 };
+        let consequents = |c: &Tsk| -> Vec<f64> {
+            c.rules.iter().flat_map(|r| r.a.iter().chain(&r.b).flatten().copied()).collect()
+        };
+        let start = consequents(&c);
+        // The sample right after the saturated one, then 0.3 s of hold.
+        for k in 0..4 {
+            assert!(!c.command(&near).saturated);
+            assert_eq!(consequents(&c), start, "adapted {k} samples after");
+        }
+        c.command(&near);
+        assert_ne!(consequents(&c), start, "adaptation did not resume");
+    }
+
     /// The update moves A-hat in the direction of e_v V_delta^T (the sign of (21)).
     #[test]
     fn update_law_sign() {

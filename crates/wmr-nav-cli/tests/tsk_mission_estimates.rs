@@ -1,0 +1,45 @@
+//! The TSK estimates through Example 2 on the built-in floor, with the nominal plant (the true
+//! model is the controller's initial one, so a good estimate stays where it started).
+//!
+//! Regression: with adaptation resumed right after a saturated command, every rate-limited turn
+//! pulled B-hat_22 down (to 0.86 of 1/k2 here, 0.75 on willow-full, where a turn then overshot
+//! into a heading oscillation). Adaptation now stays frozen for `saturation_hold` after a
+//! saturated command; the test also runs the mission without the hold to show it can tell.
+
+use std::path::Path;
+use std::process::Command;
+
+/// 1/k2 of the 2008 Pioneer set, the true B_22 of the nominal plant.
+const B22: f64 = 1.0 / 0.2509;
+
+/// min and max of B-hat_22 over the TSK run of the demo's Example 2, with `config`.
+fn b22_range(dir: &Path, config: &str) -> (f64, f64) {
+    std::fs::write(dir.join("c.toml"), config).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_wmr-nav"))
+        .args(["--config", "c.toml", "demo", "--out", "d"])
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(dir.join("d/example2/log_tsk.csv")).unwrap();
+    let mut lines = text.lines();
+    let col = lines.next().unwrap().split(',').position(|h| h == "b22").unwrap();
+    let (mut lo, mut hi, mut n) = (f64::INFINITY, f64::NEG_INFINITY, 0);
+    for line in lines {
+        let b: f64 = line.split(',').nth(col).unwrap().parse().unwrap();
+        lo = lo.min(b);
+        hi = hi.max(b);
+        n += 1;
+    }
+    assert!(n > 1000, "{n} samples");
+    (lo, hi)
+}
+
+#[test]
+fn estimates_do_not_drift_through_the_mission() {
+    let dir = tempfile::tempdir().unwrap();
+    let (lo, hi) = b22_range(dir.path(), "");
+    assert!(lo > 0.97 * B22 && hi < 1.03 * B22, "B-hat_22 in [{lo}, {hi}], true {B22}");
+    let (lo, _) = b22_range(dir.path(), "[tsk]\nsaturation_hold = 0.0\n");
+    assert!(lo < 0.9 * B22, "without the hold B-hat_22 stays above {lo}: the test cannot tell");
+}
