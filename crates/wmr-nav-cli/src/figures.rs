@@ -127,7 +127,9 @@ pub fn errors_figure(title: &str, runs: &[(&str, &Log)]) -> StackedTimePlot {
             panels[k] = std::mem::replace(&mut panels[k], Panel::new("")).with_series(s);
         }
     }
-    panels.into_iter().fold(StackedTimePlot::new(title), |p, panel| p.with_panel(panel))
+    panels
+        .into_iter()
+        .fold(StackedTimePlot::new(title).with_shared_legend(), |p, panel| p.with_panel(panel))
 }
 
 /// v and w against their references (Figs. 10, 17), one series per run.
@@ -137,11 +139,12 @@ pub fn velocities_figure(title: &str, runs: &[(&str, &Log)]) -> StackedTimePlot 
     if let Some((_, log)) = runs.first() {
         let t = col(log, "t");
         v = v.with_series(
-            Series::new("v_r", t.clone(), col(log, "v_ref"))
+            Series::new("reference", t.clone(), col(log, "v_ref"))
                 .style(LineStyle::dashed(palette::BLACK)),
         );
         w = w.with_series(
-            Series::new("ω_r", t, col(log, "omega_ref")).style(LineStyle::dashed(palette::BLACK)),
+            Series::new("reference", t, col(log, "omega_ref"))
+                .style(LineStyle::dashed(palette::BLACK)),
         );
     }
     for (i, (name, log)) in runs.iter().enumerate() {
@@ -153,7 +156,7 @@ pub fn velocities_figure(title: &str, runs: &[(&str, &Log)]) -> StackedTimePlot 
             Series::new(*name, t, col(log, "omega")).style(LineStyle::solid(palette::color(i))),
         );
     }
-    StackedTimePlot::new(title).with_panel(v).with_panel(w)
+    StackedTimePlot::new(title).with_shared_legend().with_panel(v).with_panel(w)
 }
 
 /// The kinematic command V_c and the dynamic controller's V_d of one run.
@@ -170,11 +173,10 @@ pub fn commands_figure(title: &str, log: &Log) -> StackedTimePlot {
                     .style(LineStyle::solid(palette::VERMILION)),
             )
     };
-    StackedTimePlot::new(title).with_panel(pair("v [m/s]", "v_c", "v_d")).with_panel(pair(
-        "ω [rad/s]",
-        "omega_c",
-        "omega_d",
-    ))
+    StackedTimePlot::new(title)
+        .with_shared_legend()
+        .with_panel(pair("v [m/s]", "v_c", "v_d"))
+        .with_panel(pair("ω [rad/s]", "omega_c", "omega_d"))
 }
 
 /// The blended estimates A-hat and B-hat of the TSK controller over time (`None` for a

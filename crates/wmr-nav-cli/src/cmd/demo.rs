@@ -127,7 +127,7 @@ fn example1(track: &TrackConfig) -> anyhow::Result<Example1> {
     let runs = jobs
         .par_iter()
         .map(|&(t, s, k)| {
-            let traj = if t == "figure8" { Figure8::paper() } else { Figure8::fast() };
+            let traj = Figure8::named(t).unwrap_or_else(Figure8::paper);
             let log = wmr_nav::sim::run(&traj, t, k, s, track)?;
             let m = Metrics::of(&log);
             Ok((t.to_string(), s, k, log, m))
@@ -275,9 +275,6 @@ fn metrics_table(caption: &str, runs: &[(&str, &Metrics)]) -> MetricsTable {
     };
     let mut t = MetricsTable::new(caption, cols)
         .with_row(row("RMS position error", "mm", &|m| m.rms_position_error_m * 1e3))
-        .with_row(row("RMS position error after transients", "mm", &|m| {
-            m.rms_position_error_feasible_m * 1e3
-        }))
         .with_row(row("max position error", "mm", &|m| m.max_position_error_m * 1e3))
         .with_row(row("final position error", "mm", &|m| m.final_position_error_m * 1e3))
         .with_row(row("RMS heading error", "mrad", &|m| m.rms_heading_error_rad * 1e3))
@@ -322,7 +319,7 @@ fn build_report(
     }
     // Example 1.
     let mut s1 = Section::new("Example 1: the eight-shaped trajectory").paragraph(
-        "The reference of eqs. (35)-(36): two circles of radius 0.775 m, one eight in 240 s (v_r = 4.06 cm/s), starting at the origin heading along +x. Beyond the paper, figure8-fast runs the same shape with 20 s per circle (two eights in 80 s). Three dynamic controllers share one kinematic gain set: kinematic (V_d = V_c, the baseline the paper argues against), inverse-dynamics (exact inversion of (6) with the nominal 2008 Pioneer parameters) and the paper's adaptive TSK controller. Scenario \"all\" combines parameter mismatch (the plant uses the 2018 identified set), a payload change, disturbances on (6) and encoder noise.",
+        "The reference of eqs. (35)-(36): two circles of radius 0.775 m, one eight in 240 s (v_r = 4.06 cm/s), starting at the origin heading along +x. Beyond the paper, figure8-fast runs the same shape with 20 s per circle (two eights, v_r = 0.24 m/s), made feasible for the Pioneer: it starts from rest with a 2 s speed-up, and quintic blends within 0.15 m of the junctions (at most 0.62 mm from the circles) keep w_r continuous where the circles meet. Three dynamic controllers share one kinematic gain set: kinematic (V_d = V_c, the baseline the paper argues against), inverse-dynamics (exact inversion of (6) with the nominal 2008 Pioneer parameters) and the paper's adaptive TSK controller. Scenario \"all\" combines parameter mismatch (the plant uses the 2018 identified set), a payload change, disturbances on (6) and encoder noise.",
     );
     for t in TRAJECTORIES {
         for s in SCENARIOS {
@@ -490,7 +487,7 @@ fn summary_json(ex1: &Example1, ex2: &Example2) -> serde_json::Value {
 }
 
 fn print_summary(ex1: &Example1, ex2: &Example2) {
-    println!("Example 1: RMS position error, mm (after the start transient in brackets)");
+    println!("Example 1: RMS position error, mm");
     println!(
         "{:<14} {:<9} {:>22} {:>22} {:>22}",
         "trajectory", "scenario", "kinematic", "inverse-dynamics", "tsk"
@@ -501,13 +498,7 @@ fn print_summary(ex1: &Example1, ex2: &Example2) {
                 ex1.runs
                     .iter()
                     .find(|r| r.0 == t && r.1 == s && r.2 == k)
-                    .map(|r| {
-                        format!(
-                            "{:.3} ({:.3})",
-                            r.4.rms_position_error_m * 1e3,
-                            r.4.rms_position_error_feasible_m * 1e3
-                        )
-                    })
+                    .map(|r| format!("{:.3}", r.4.rms_position_error_m * 1e3))
                     .unwrap_or_default()
             };
             println!(

@@ -29,7 +29,9 @@ pub(crate) struct Entry {
 const PAD: i32 = 8;
 const KEY_W: i32 = 30;
 const GAP: i32 = 8;
-const ROW_H: i32 = 22;
+pub(crate) const ROW_H: i32 = 22;
+/// Space between the entries of a legend row, px.
+const ROW_GAP: i32 = 28;
 
 /// Size of the legend box, px.
 pub(crate) fn box_size(entries: &[Entry]) -> (u32, u32) {
@@ -114,29 +116,57 @@ pub(crate) fn draw<DB: DrawingBackend>(
         ))
         .map_err(draw_err)?;
     }
+    for (i, e) in entries.iter().enumerate() {
+        let cy = y + PAD - 2 + ROW_H * i as i32 + ROW_H / 2;
+        draw_entry(root, inj, e, x + PAD, cy)?;
+    }
+    Ok(())
+}
+
+/// Draws a legend as one unframed row of entries centred on `top_center` (absolute pixels) and
+/// returns the height it takes, px.
+pub(crate) fn draw_row<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    inj: &mut Injector,
+    entries: &[Entry],
+    top_center: (i32, i32),
+) -> Result<u32> {
+    let widths: Vec<i32> =
+        entries.iter().map(|e| KEY_W + GAP + text_size(&e.label, LEGEND_PX).0 as i32).collect();
+    let total = widths.iter().sum::<i32>() + ROW_GAP * (entries.len() as i32 - 1).max(0);
+    let mut x = top_center.0 - total / 2;
+    let cy = top_center.1 + ROW_H / 2;
+    for (e, w) in entries.iter().zip(&widths) {
+        draw_entry(root, inj, e, x, cy)?;
+        x += w + ROW_GAP;
+    }
+    Ok(ROW_H as u32 + 6)
+}
+
+fn draw_entry<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    inj: &mut Injector,
+    e: &Entry,
+    kx: i32,
+    cy: i32,
+) -> Result<()> {
     let text_style = font(LEGEND_PX).pos(plotters::style::text_anchor::Pos::new(
         plotters::style::text_anchor::HPos::Left,
         plotters::style::text_anchor::VPos::Center,
     ));
-    for (i, e) in entries.iter().enumerate() {
-        let cy = y + PAD - 2 + ROW_H * i as i32 + ROW_H / 2;
-        let kx = x + PAD;
-        match &e.key {
-            Key::Line(style) => {
-                let run =
-                    vec![(f64::from(kx), f64::from(cy)), (f64::from(kx + KEY_W), f64::from(cy))];
-                inj.place(root, svg_lines(&[run], style))?;
-            }
-            Key::Marker(m) => draw_marker(root, (kx + KEY_W / 2, cy), m)?,
-            Key::Patch { fill, edge } => {
-                let r = [(kx + 4, cy - 7), (kx + KEY_W - 4, cy + 7)];
-                root.draw(&Rectangle::new(r, fill.to_plotters().filled())).map_err(draw_err)?;
-                root.draw(&Rectangle::new(r, edge.to_plotters().stroke_width(1)))
-                    .map_err(draw_err)?;
-            }
+    match &e.key {
+        Key::Line(style) => {
+            let run = vec![(f64::from(kx), f64::from(cy)), (f64::from(kx + KEY_W), f64::from(cy))];
+            inj.place(root, svg_lines(&[run], style))?;
         }
-        root.draw_text(&e.label, &text_style, (kx + KEY_W + GAP, cy)).map_err(draw_err)?;
+        Key::Marker(m) => draw_marker(root, (kx + KEY_W / 2, cy), m)?,
+        Key::Patch { fill, edge } => {
+            let r = [(kx + 4, cy - 7), (kx + KEY_W - 4, cy + 7)];
+            root.draw(&Rectangle::new(r, fill.to_plotters().filled())).map_err(draw_err)?;
+            root.draw(&Rectangle::new(r, edge.to_plotters().stroke_width(1))).map_err(draw_err)?;
+        }
     }
+    root.draw_text(&e.label, &text_style, (kx + KEY_W + GAP, cy)).map_err(draw_err)?;
     Ok(())
 }
 

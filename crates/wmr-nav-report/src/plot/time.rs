@@ -127,6 +127,9 @@ pub struct StackedTimePlot {
     pub x_range: Option<(f64, f64)>,
     /// Figure size (default: 900 px wide, about 210 px per panel).
     pub size: Option<Size>,
+    /// One legend for the whole stack, in a row under the title, instead of one per panel (for
+    /// panels that show the same series). Entries are the distinct labels in order of first use.
+    pub shared_legend: bool,
 }
 
 impl StackedTimePlot {
@@ -138,7 +141,14 @@ impl StackedTimePlot {
             panels: Vec::new(),
             x_range: None,
             size: None,
+            shared_legend: false,
         }
+    }
+
+    /// One legend row for the whole stack (builder style); see [`StackedTimePlot::shared_legend`].
+    pub fn with_shared_legend(mut self) -> Self {
+        self.shared_legend = true;
+        self
     }
 
     /// Adds a panel at the bottom (builder style).
@@ -274,9 +284,14 @@ impl Render for StackedTimePlot {
     fn fig_size(&self) -> Size {
         self.size.unwrap_or_else(|| {
             let n = self.panels.len().max(1) as u32;
+            let legend_h = if self.shared_legend { legend::ROW_H as u32 + 6 } else { 0 };
             Size::new(
                 900,
-                (if self.title.is_empty() { 8 } else { TITLE_H }) + X_AREA + 12 + 190 * n,
+                (if self.title.is_empty() { 8 } else { TITLE_H })
+                    + legend_h
+                    + X_AREA
+                    + 12
+                    + 190 * n,
             )
         })
     }
@@ -292,7 +307,23 @@ impl Render for StackedTimePlot {
         for s in self.panels.iter().flat_map(|p| p.series.iter()) {
             s.validate()?;
         }
-        let area = draw_title(root, &self.title)?;
+        let mut area = draw_title(root, &self.title)?;
+        if self.shared_legend {
+            let mut entries: Vec<Entry> = Vec::new();
+            for p in &self.panels {
+                for (s, st) in p.series.iter().zip(auto_colors(&p.series)) {
+                    if !s.label.is_empty() && !entries.iter().any(|e| e.label == s.label) {
+                        entries.push(Entry { label: s.label.clone(), key: Key::Line(st) });
+                    }
+                }
+            }
+            if !entries.is_empty() {
+                let (x0, y0) = area.get_base_pixel();
+                let (w, _) = area.dim_in_pixel();
+                let h = legend::draw_row(root, inj, &entries, (x0 + w as i32 / 2, y0))?;
+                area = area.split_vertically(h).1;
+            }
+        }
         let x = time_range(self.panels.iter().flat_map(|p| p.series.iter()), self.x_range);
         let refs: Vec<PanelRef<'_>> = self
             .panels
@@ -304,7 +335,7 @@ impl Render for StackedTimePlot {
                 series: &p.series,
                 y_range: p.y_range,
                 hlines: &p.hlines,
-                legend: p.legend,
+                legend: if self.shared_legend { LegendPos::Hidden } else { p.legend },
             })
             .collect();
         // One label width for all panels keeps their axes aligned.
