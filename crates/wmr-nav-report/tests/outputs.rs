@@ -98,6 +98,26 @@ fn stacked_plot_has_every_panel_label_and_one_time_label() {
 }
 
 #[test]
+fn shared_legend_lists_each_series_once() {
+    let (t, y) = ramp(300);
+    let panel = |label: &str| {
+        Panel::new(label)
+            .with_series(Series::new("kinematic", t.clone(), y.clone()))
+            .with_series(Series::new("tsk-adaptive", t.clone(), y.iter().map(|v| -v).collect()))
+    };
+    let stack = || StackedTimePlot::new("errors").with_panel(panel("e_x")).with_panel(panel("e_y"));
+    let per_panel = stack().to_svg().unwrap();
+    assert_eq!(per_panel.matches("tsk-adaptive").count(), 2);
+    let plot = stack().with_shared_legend();
+    let svg = plot.to_svg().unwrap();
+    assert_svg_doc(&svg, &["e_x", "e_y", "kinematic"]);
+    assert_eq!(svg.matches("tsk-adaptive").count(), 1);
+    assert_eq!(svg.matches("kinematic").count(), 1);
+    let (w, h, _) = png_stats(&plot.to_png().unwrap());
+    assert_eq!((w, h), (plot.size().width, plot.size().height));
+}
+
+#[test]
 fn xy_plot_marks_start_and_end() {
     let r: Vec<[f64; 2]> = (0..400)
         .map(|i| {
