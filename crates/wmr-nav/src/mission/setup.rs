@@ -10,8 +10,10 @@ use std::collections::VecDeque;
 
 /// Two cells far apart in the same free region, both with at least `min_clearance_m` of
 /// clearance: the cell farthest (in steps) from a seed, then the cell farthest from that one
-/// (the classic double sweep). The seed is the free cell with the largest clearance. Returns
-/// world positions of the cell centres.
+/// (the classic double sweep). The region is the connected part of the traversable cells that
+/// holds the most cells with that clearance (a map can have small closed pockets with more
+/// clearance than its corridors); the seed is its cell with the largest clearance. Returns world
+/// positions of the cell centres.
 pub fn far_apart_pair(
     map: &OccupancyGrid,
     layer: &CostLayer,
@@ -20,7 +22,39 @@ pub fn far_apart_pair(
     let cm = layer.costmap();
     let clr = layer.clearance();
     let ok = |i: usize| !cm.is_blocked(i) && f64::from(clr[i]) >= min_clearance_m;
-    let seed = (0..cm.len()).filter(|&i| ok(i)).max_by(|&a, &b| clr[a].total_cmp(&clr[b]))?;
+    // Label the connected regions; keep the one with the most usable cells.
+    let mut region = vec![u32::MAX; cm.len()];
+    let (mut best_count, mut seed) = (0usize, None);
+    let mut next = 0u32;
+    for start in 0..cm.len() {
+        if region[start] != u32::MAX || cm.is_blocked(start) {
+            continue;
+        }
+        let (mut count, mut top) = (0usize, None::<usize>);
+        region[start] = next;
+        let mut q = VecDeque::from([start]);
+        while let Some(i) = q.pop_front() {
+            if ok(i) {
+                count += 1;
+                if top.is_none_or(|t| clr[i] > clr[t]) {
+                    top = Some(i);
+                }
+            }
+            for m in 0..8 {
+                if let Some(j) = cm.neighbor(i, m) {
+                    if region[j] == u32::MAX {
+                        region[j] = next;
+                        q.push_back(j);
+                    }
+                }
+            }
+        }
+        if count > best_count {
+            (best_count, seed) = (count, top);
+        }
+        next += 1;
+    }
+    let seed = seed?;
     let a = farthest(layer, seed, &ok)?;
     let b = farthest(layer, a, &ok)?;
     if a == b {
@@ -152,5 +186,31 @@ mod tests {
         // ... and the goal stays reachable.
         let wl = build(&world, &CostParams::default(), true).unwrap();
         assert!(astar(wl.costmap(), si, gi).unwrap().found.is_some());
+    }
+
+    /// A closed room with more clearance than the long corridor beside it: the pair is chosen in
+    /// the corridor, the region with the most usable cells, not in the room.
+    #[test]
+    fn pair_is_in_the_largest_region() {
+        let (w, h) = (100usize, 14usize);
+        let mut rows = vec![vec![b'@'; w]; h];
+        // A 9 x 9 closed room (rows 1-9, columns 1-9) and a corridor 3 cells wide (rows 11-13
+        // would touch the border, so rows 10-12) along the whole map, both 0.4 m cells.
+        for row in rows.iter_mut().take(10).skip(1) {
+            row[1..10].fill(b'.');
+        }
+        for row in rows.iter_mut().take(13).skip(10) {
+            row[12..w - 1].fill(b'.');
+        }
+        let mut text = format!("type octile\nheight {h}\nwidth {w}\nmap\n");
+        for r in &rows {
+            text.push_str(std::str::from_utf8(r).unwrap());
+            text.push('\n');
+        }
+        let map = crate::map::movingai::parse_map(text.as_bytes(), 0.4).unwrap();
+        let layer = build(&map, &CostParams::default(), true).unwrap();
+        let (a, b) = far_apart_pair(&map, &layer, 0.5).unwrap();
+        let dist = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+        assert!(dist > 15.0, "pair {a:?} {b:?} only {dist} m apart");
     }
 }
