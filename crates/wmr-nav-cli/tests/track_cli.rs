@@ -121,6 +121,12 @@ fn malformed_trajectory_csv_is_bad_input() {
     }
     assert_bad_input(
         &wmr(dir.path(), &["track", "--trajectory", "nowhere.csv"]),
+        "not figure8, figure8-fast or figure8-fast-raw, and no such file",
+    );
+    // A directory exists but is not readable as a file.
+    std::fs::create_dir(dir.path().join("folder.csv")).unwrap();
+    assert_bad_input(
+        &wmr(dir.path(), &["track", "--trajectory", "folder.csv"]),
         "cannot read trajectory",
     );
 }

@@ -55,6 +55,9 @@ pub fn load_track_config(g: &GlobalArgs) -> anyhow::Result<TrackConfig> {
 pub fn trajectory(name: &str) -> anyhow::Result<Box<dyn Trajectory>> {
     Ok(match Figure8::named(name) {
         Some(f) => Box::new(f),
+        None if !Path::new(name).exists() => anyhow::bail!(
+            "trajectory `{name}`: not figure8, figure8-fast or figure8-fast-raw, and no such file"
+        ),
         None => Box::new(load_csv(Path::new(name))?),
     })
 }
