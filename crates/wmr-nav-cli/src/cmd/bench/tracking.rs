@@ -51,8 +51,16 @@ fn rows(cfg: &TrackConfig) -> anyhow::Result<Vec<Row>> {
         .collect()
 }
 
+/// The largest RMS tracking error a navigation mission may have for a gain set to be admissible,
+/// m: twice the 2-2.5 cm every controller achieves on every map with well-behaved gains. A set
+/// near the edge of stability still reaches some goals while oscillating (a1 = 4 tracks
+/// basement_hallways at 7.5 cm RMS, where a1 = 3 gives 2.5 cm); such gains leave no margin for
+/// anything the simulation does not model.
+const MISSION_RMS_MAX_M: f64 = 0.05;
+
 /// Whether Example 2 succeeds with a gain set (kinematic-only): every mission of
-/// `bench navigation` reaches its goal without a collision.
+/// `bench navigation` reaches its goal without a collision, tracked within
+/// [`MISSION_RMS_MAX_M`].
 #[derive(Debug, Clone, PartialEq)]
 enum MissionCheck {
     /// Not run: a better admissible set was found first.
@@ -106,9 +114,9 @@ impl SweepPoint {
 /// passes them all: the best admissible set.
 fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
     let mut grid = Vec::new();
-    for a1 in [0.5, 1.0, 2.0, 3.0, 5.0, 10.0] {
-        for a2 in [8.0, 16.0, 32.0, 64.0] {
-            for a3 in [3.0, 6.0, 10.0, 16.0] {
+    for a1 in [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 10.0] {
+        for a2 in [8.0, 16.0, 24.0, 32.0, 48.0, 64.0] {
+            for a3 in [3.0, 6.0, 8.0, 10.0, 12.0, 16.0] {
                 grid.push([a1, a2, a3]);
             }
         }
@@ -142,27 +150,39 @@ fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
     let missions = crate::cmd::bench::navigation::missions(&quiet, &file)?;
     let mut order: Vec<usize> = (0..points.len()).filter(|&i| points[i].converges()).collect();
     order.sort_by(|&a, &b| points[a].worst().total_cmp(&points[b].worst()));
-    for i in order {
-        let c = with(points[i].gains);
-        let failed: Vec<String> = missions
+    // Candidates in parallel, a batch per round, each running the missions one by one and
+    // stopping at its first failure; the best passing set of a round ends the search.
+    let batch = rayon::current_num_threads().max(1);
+    for chunk in order.chunks(batch) {
+        let results: Vec<MissionCheck> = chunk
             .par_iter()
-            .map(|(name, m, _)| -> anyhow::Result<Option<String>> {
-                let mut m = m.clone();
-                m.track = c.clone();
-                m.params.controller = ControllerKind::Kinematic;
-                let r = wmr_nav::mission::run(&m, |_| {})?;
-                Ok((!(r.reached_goal && r.collisions == 0)).then(|| name.clone()))
+            .map(|&i| -> anyhow::Result<MissionCheck> {
+                let c = with(points[i].gains);
+                for (name, m, _) in &missions {
+                    let mut m = m.clone();
+                    m.track = c.clone();
+                    m.params.controller = ControllerKind::Kinematic;
+                    let r = wmr_nav::mission::run(&m, |_| {})?;
+                    let ok = r.reached_goal
+                        && r.collisions == 0
+                        && r.metrics.rms_position_error_m <= MISSION_RMS_MAX_M;
+                    if !ok {
+                        return Ok(MissionCheck::Failed(name.clone()));
+                    }
+                }
+                Ok(MissionCheck::Passed)
             })
-            .collect::<anyhow::Result<Vec<_>>>()?
-            .into_iter()
-            .flatten()
-            .collect();
-        match failed.first() {
-            None => {
-                points[i].mission = MissionCheck::Passed;
+            .collect::<anyhow::Result<_>>()?;
+        let mut found = false;
+        for (&i, r) in chunk.iter().zip(results) {
+            if found {
                 break;
             }
-            Some(name) => points[i].mission = MissionCheck::Failed(name.clone()),
+            found = r == MissionCheck::Passed;
+            points[i].mission = r;
+        }
+        if found {
+            break;
         }
     }
     Ok(points)
@@ -365,9 +385,14 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             "{:>5} {:>5} {:>5} {:>10} {:>10} {:>10} {:>10} {:>14}",
             "a1", "a2", "a3", "worst mm", "nominal", "mismatch", "payload", "offset final"
         );
-        for p in sorted.iter().take(12).chain(
-            sorted.iter().filter(|p| [[10.0, 64.0, 16.0], [1.0, 8.0, 3.0]].contains(&p.gains)),
-        ) {
+        // The best sets, every set whose missions were run, and two reference sets (Kanayama's
+        // and a slow one).
+        let shown = sorted.iter().enumerate().filter(|(i, p)| {
+            *i < 8
+                || p.mission != MissionCheck::NotRun
+                || [[10.0, 64.0, 16.0], [1.0, 8.0, 3.0]].contains(&p.gains)
+        });
+        for (_, p) in shown {
             println!(
                 "{:5} {:5} {:5} {:10.3} {:10.3} {:10.3} {:10.3} {:11.3} mm{}",
                 p.gains[0],
