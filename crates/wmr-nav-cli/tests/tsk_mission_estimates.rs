@@ -35,11 +35,17 @@ fn b22_range(dir: &Path, config: &str) -> (f64, f64) {
     (lo, hi)
 }
 
+/// Kinematic gains that saturate the command on many of the floor's turns (the law as printed,
+/// no acceleration limit), so the hold has work to do.
+const SATURATING: &str = "[kinematic]\na1 = 3.0\na2 = 32.0\na3 = 10.0\naccel_limit = 0.0\n";
+
 #[test]
 fn estimates_do_not_drift_through_the_mission() {
     let dir = tempfile::tempdir().unwrap();
-    let (lo, hi) = b22_range(dir.path(), "");
-    assert!(lo > 0.97 * B22 && hi < 1.03 * B22, "B-hat_22 in [{lo}, {hi}], true {B22}");
-    let (lo, _) = b22_range(dir.path(), "[tsk]\nsaturation_hold = 0.0\n");
+    for config in [String::new(), SATURATING.to_string()] {
+        let (lo, hi) = b22_range(dir.path(), &config);
+        assert!(lo > 0.97 * B22 && hi < 1.03 * B22, "B-hat_22 in [{lo}, {hi}], true {B22}");
+    }
+    let (lo, _) = b22_range(dir.path(), &format!("{SATURATING}[tsk]\nsaturation_hold = 0.0\n"));
     assert!(lo < 0.9 * B22, "without the hold B-hat_22 stays above {lo}: the test cannot tell");
 }

@@ -10,21 +10,21 @@ use serde::{Deserialize, Serialize};
 
 /// Gains of the kinematic law (5), shared by every dynamic controller.
 ///
-/// The defaults (3, 32, 10) are the best of the kinematic-only sweep of `wmr-nav bench tracking`
+/// The defaults (5, 24, 12) are the best of the kinematic-only sweep of `wmr-nav bench tracking`
 /// on the fast eight (lowest worst-case RMS position error over the nominal, mismatch and payload
-/// plants, among the gains that converge from the offset start and complete the navigation
-/// mission of Example 2 on the built-in floor). Larger a1 (5) tracks the eight better still but
-/// fails the mission. Kanayama's (10, 64, 16) track the
+/// plants) among the sets that converge from the offset start, keep a1 T <= 0.5 at the 100 ms
+/// controller period, and complete every mission of `bench navigation` with each of the three
+/// controllers (the set is shared by all three). Kanayama's (10, 64, 16) track the
 /// paper's slow eight well but are unstable on the fast one with this plant and a 100 ms sample:
 /// a1 = 10 1/s is too fast a loop for the 0.26 s velocity lag of (6) plus the zero-order hold.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct KinematicGains {
-    /// a1, gain on the longitudinal error e1, 1/s. Default 3.
+    /// a1, gain on the longitudinal error e1, 1/s. Default 5.
     pub a1: f64,
-    /// a2, gain on the lateral error e2 (multiplied by v_r), 1/m^2. Default 32.
+    /// a2, gain on the lateral error e2 (multiplied by v_r), 1/m^2. Default 24.
     pub a2: f64,
-    /// a3, gain on sin(e3) (multiplied by v_r), 1/m. Default 10: the best set of the kinematic-only
+    /// a3, gain on sin(e3) (multiplied by v_r), 1/m. Default 12: the best set of the kinematic-only
     /// sweep of `wmr-nav bench tracking`, which also requires convergence from an offset start and
     /// a successful navigation mission (Example 2) with the same gains.
     pub a3: f64,
@@ -34,11 +34,20 @@ pub struct KinematicGains {
     /// reference heading). Above it, (5) is unchanged. Default 0.01 (a quarter of the paper's
     /// 0.04 m/s).
     pub rest_speed: f64,
+    /// Acceleration the longitudinal correction may ask for, m/s^2 (0: law (5) as printed).
+    /// (5) asks for v_r + a1 e1 however large e1 is; a robot whose acceleration is limited then
+    /// overshoots and, for a large enough error, falls into a growing oscillation along its path
+    /// (a1 = 3 with the Pioneer's 0.3 m/s^2: once |de1/dt| exceeds a_max / a1 = 0.1 m/s). With a
+    /// limit A the correction a1 e1 becomes the time-optimal one beyond e_l = A / a1^2:
+    /// sign(e1) sqrt(2 A (|e1| - e_l / 2)), continuous with its slope at e_l, so (5) is unchanged
+    /// for small errors and M1 of (23) still never increases (e1 times the correction is >= 0).
+    /// Default 0.2 (two thirds of the Pioneer's 0.3 m/s^2; e_l = 8 mm with a1 = 5).
+    pub accel_limit: f64,
 }
 
 impl Default for KinematicGains {
     fn default() -> Self {
-        Self { a1: 3.0, a2: 32.0, a3: 10.0, rest_speed: 0.01 }
+        Self { a1: 5.0, a2: 24.0, a3: 12.0, rest_speed: 0.01, accel_limit: 0.2 }
     }
 }
 
@@ -56,7 +65,23 @@ impl KinematicGains {
         if !(self.rest_speed.is_finite() && self.rest_speed >= 0.0) {
             return Err(ControlError::InvalidGain { name: "rest_speed", value: self.rest_speed });
         }
+        if !(self.accel_limit.is_finite() && self.accel_limit >= 0.0) {
+            return Err(ControlError::InvalidGain { name: "accel_limit", value: self.accel_limit });
+        }
         Ok(())
+    }
+
+    /// The longitudinal correction: a1 e1, or beyond e_l = A / a1^2 the time-optimal
+    /// sign(e1) sqrt(2 A (|e1| - e_l / 2)) (see [`KinematicGains::accel_limit`]).
+    #[inline]
+    pub fn longitudinal(&self, e1: f64) -> f64 {
+        let a = self.accel_limit;
+        let lin = a / (self.a1 * self.a1);
+        if a <= 0.0 || e1.abs() <= lin {
+            self.a1 * e1
+        } else {
+            (2.0 * a * (e1.abs() - 0.5 * lin)).sqrt().copysign(e1)
+        }
     }
 
     /// The velocity command V_c = [v_c, w_c] of (5) for posture error `e` and reference `r`.
@@ -67,7 +92,7 @@ impl KinematicGains {
     pub fn command(&self, e: [f64; 3], r: &RefState) -> [f64; 2] {
         let vr_gain = r.v.max(self.rest_speed);
         [
-            r.v * e[2].cos() + self.a1 * e[0],
+            r.v * e[2].cos() + self.longitudinal(e[0]),
             r.omega + self.a2 * vr_gain * e[1] + self.a3 * vr_gain * e[2].sin(),
         ]
     }
@@ -161,10 +186,19 @@ mod tests {
     }
 
     /// With perfect velocity tracking (V = V_c), M1 of (23) never increases, by (27):
-    /// dM1/dt = -a1 e1^2 - (a3 v_r / a2) sin^2 e3 <= 0 for v_r >= 0.
+    /// dM1/dt = -a1 e1^2 - (a3 v_r / a2) sin^2 e3 <= 0 for v_r >= 0 (with the acceleration
+    /// limit, -e1 times the shaped correction in place of -a1 e1^2), for the law as printed and
+    /// for the default.
     #[test]
     fn m1_never_increases_under_the_kinematic_law() {
-        let g = KinematicGains::default();
+        for g in
+            [KinematicGains::default(), KinematicGains { accel_limit: 0.0, ..Default::default() }]
+        {
+            m1_never_increases_with(g);
+        }
+    }
+
+    fn m1_never_increases_with(g: KinematicGains) {
         let mut seed = 0x1234_5678_u64;
         let mut rnd = || {
             seed ^= seed << 13;
@@ -182,7 +216,7 @@ mod tests {
             let vc = g.command(e, &r);
             let de = error_rates(e, vc, [r.v, r.omega]);
             let dm1 = e[0] * de[0] + e[1] * de[1] + e[2].sin() / g.a2 * de[2];
-            let bound = -g.a1 * e[0] * e[0] - g.a3 * r.v / g.a2 * e[2].sin().powi(2);
+            let bound = -e[0] * g.longitudinal(e[0]) - g.a3 * r.v / g.a2 * e[2].sin().powi(2);
             assert!(dm1 <= 1e-12, "dM1/dt = {dm1} > 0 at e = {e:?}");
             assert_relative_eq!(dm1, bound, epsilon = 1e-9);
         }
@@ -191,7 +225,7 @@ mod tests {
     /// Integrating the closed loop (1)+(5) with V = V_c: M1 decreases along the solution.
     #[test]
     fn m1_decreases_along_a_simulated_solution() {
-        let g = KinematicGains { a1: 1.0, a2: 8.0, a3: 3.0, rest_speed: 0.0 };
+        let g = KinematicGains { a1: 1.0, a2: 8.0, a3: 3.0, rest_speed: 0.0, accel_limit: 0.0 };
         let r = |t: f64| RefState {
             t,
             x: 0.3 * t,
@@ -213,6 +247,28 @@ mod tests {
             m_prev = m;
         }
         assert!(m_prev < 1e-3);
+    }
+
+    /// The shaped longitudinal correction is a1 e1 up to e_l = A / a1^2, continuous with its
+    /// slope there, odd, and beyond it the speed from which the robot stops within |e1| at A
+    /// (v^2 = 2 A (|e1| - e_l / 2)).
+    #[test]
+    fn longitudinal_correction_is_shaped_beyond_the_linear_zone() {
+        let g = KinematicGains { a1: 4.0, accel_limit: 0.2, ..Default::default() };
+        let el = 0.2 / 16.0;
+        assert_relative_eq!(g.longitudinal(0.5 * el), 2.0 * el, epsilon = 1e-15);
+        let h = 1e-9;
+        assert_relative_eq!(g.longitudinal(el - h), g.longitudinal(el + h), epsilon = 1e-7);
+        let slope = (g.longitudinal(el + h) - g.longitudinal(el)) / h;
+        assert_relative_eq!(slope, 4.0, epsilon = 1e-5);
+        for e in [0.05, 0.3, 2.0] {
+            assert_relative_eq!(g.longitudinal(e), (0.4 * (e - 0.5 * el)).sqrt(), epsilon = 1e-12);
+            assert_relative_eq!(g.longitudinal(-e), -g.longitudinal(e));
+            assert!(g.longitudinal(e) < 4.0 * e);
+        }
+        let off = KinematicGains { accel_limit: 0.0, ..g };
+        assert_relative_eq!(off.longitudinal(2.0), 8.0);
+        assert!(KinematicGains { accel_limit: -1.0, ..g }.validate().is_err());
     }
 
     #[test]

@@ -105,9 +105,10 @@ pub struct TskParams {
     /// answering the limited command for a few of its time constants (k1/k4, k2/k6 are about
     /// 0.25 s), so its velocity error then says as little about the model as during saturation.
     /// Default 1 (four time constants). Without it (0) the angular estimates drift with every
-    /// rate-limited turn of a navigation mission (B-hat_22 from 3.99 to 3.0 over 180 s on
-    /// willow-full with the nominal plant, whose true value is 3.99) until a turn overshoots into
-    /// a heading oscillation; with it they stay within 3 % over the whole 595 s run.
+    /// rate-limited turn of a navigation mission (with kinematic gains 3, 32, 10 and law (5) as
+    /// printed: B-hat_22 from 3.99 to 3.0 over 180 s on willow-full with the nominal plant, whose
+    /// true value is 3.99) until a turn overshoots into a heading oscillation; with it they stay
+    /// within 3 % over the whole 595 s run.
     pub saturation_hold: f64,
     /// Adaptation on (false: the rules keep their initial consequents). Default true.
     pub adapt: bool,

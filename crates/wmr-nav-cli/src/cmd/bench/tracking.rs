@@ -58,9 +58,10 @@ fn rows(cfg: &TrackConfig) -> anyhow::Result<Vec<Row>> {
 /// anything the simulation does not model.
 const MISSION_RMS_MAX_M: f64 = 0.05;
 
-/// Whether Example 2 succeeds with a gain set (kinematic-only): every mission of
-/// `bench navigation` reaches its goal without a collision, tracked within
-/// [`MISSION_RMS_MAX_M`].
+/// Whether Example 2 succeeds with a gain set: every mission of `bench navigation` reaches its
+/// goal without a collision, tracked within [`MISSION_RMS_MAX_M`], with each of the three
+/// controllers (the set is shared by all three, so it must be usable by all three; the
+/// kinematic-only runs go first, and the ranking among usable sets is the kinematic-only RMS).
 #[derive(Debug, Clone, PartialEq)]
 enum MissionCheck {
     /// Not run: a better admissible set was found first.
@@ -76,8 +77,17 @@ struct SweepPoint {
     mismatch: f64,
     payload: f64,
     offset_final: f64,
+    /// a1 T <= [`MAX_A1_T`] for the controller period T.
+    well_sampled: bool,
     mission: MissionCheck,
 }
+
+/// The largest a1 T (T: the controller period) a gain set may have. With perfect velocity
+/// tracking the sampled longitudinal loop is e1(k+1) = (1 - a1 T) e1(k): a1 T = 1 is deadbeat and
+/// anything near it rings with the robot's 0.25 s velocity lag and amplifies encoder noise
+/// (a1 = 10 at 10 Hz multiplies the chattering of V_d under `noise` by 3 to 10 and saturates the
+/// command on most samples). 0.5 puts the loop's pole at 0.5, the usual margin for a sampled design.
+const MAX_A1_T: f64 = 0.5;
 
 impl SweepPoint {
     fn worst(&self) -> f64 {
@@ -87,16 +97,21 @@ impl SweepPoint {
         self.offset_final < 5e-3
     }
     fn admissible(&self) -> bool {
-        self.converges() && self.mission == MissionCheck::Passed
+        self.converges() && self.well_sampled && self.mission == MissionCheck::Passed
     }
     fn note(&self) -> String {
         let mut n = Vec::new();
         if !self.converges() {
             n.push("offset does not converge".to_string());
         }
+        if !self.well_sampled {
+            n.push(format!("a1 T > {MAX_A1_T}"));
+        }
         match &self.mission {
             MissionCheck::Failed(map) => n.push(format!("Example 2 fails on {map}")),
-            MissionCheck::NotRun if self.converges() => n.push("missions not run".into()),
+            MissionCheck::NotRun if self.converges() && self.well_sampled => {
+                n.push("missions not run".into());
+            }
             _ => {}
         }
         if n.is_empty() {
@@ -141,6 +156,7 @@ fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
                 mismatch: m(Scenario::Mismatch)?.rms_position_error_m,
                 payload: m(Scenario::Payload)?.rms_position_error_m,
                 offset_final: m(Scenario::Offset)?.final_position_error_m,
+                well_sampled: g[0] * cfg.sim.dt_control <= MAX_A1_T + 1e-12,
                 mission: MissionCheck::NotRun,
             })
         })
@@ -148,7 +164,8 @@ fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
     let quiet = GlobalArgs { json: false, config: g.config.clone(), seed: g.seed };
     let file = crate::config::ConfigFile::load(g.config.as_deref())?;
     let missions = crate::cmd::bench::navigation::missions(&quiet, &file)?;
-    let mut order: Vec<usize> = (0..points.len()).filter(|&i| points[i].converges()).collect();
+    let mut order: Vec<usize> =
+        (0..points.len()).filter(|&i| points[i].converges() && points[i].well_sampled).collect();
     order.sort_by(|&a, &b| points[a].worst().total_cmp(&points[b].worst()));
     // Candidates in parallel, a batch per round, each running the missions one by one and
     // stopping at its first failure; the best passing set of a round ends the search.
@@ -158,16 +175,18 @@ fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
             .par_iter()
             .map(|&i| -> anyhow::Result<MissionCheck> {
                 let c = with(points[i].gains);
-                for (name, m, _) in &missions {
-                    let mut m = m.clone();
-                    m.track = c.clone();
-                    m.params.controller = ControllerKind::Kinematic;
-                    let r = wmr_nav::mission::run(&m, |_| {})?;
-                    let ok = r.reached_goal
-                        && r.collisions == 0
-                        && r.metrics.rms_position_error_m <= MISSION_RMS_MAX_M;
-                    if !ok {
-                        return Ok(MissionCheck::Failed(name.clone()));
+                for kind in ControllerKind::ALL {
+                    for (name, m, _) in &missions {
+                        let mut m = m.clone();
+                        m.track = c.clone();
+                        m.params.controller = kind;
+                        let r = wmr_nav::mission::run(&m, |_| {})?;
+                        let ok = r.reached_goal
+                            && r.collisions == 0
+                            && r.metrics.rms_position_error_m <= MISSION_RMS_MAX_M;
+                        if !ok {
+                            return Ok(MissionCheck::Failed(format!("{name} ({kind})")));
+                        }
                     }
                 }
                 Ok(MissionCheck::Passed)
