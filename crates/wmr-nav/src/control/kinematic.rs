@@ -35,7 +35,7 @@ pub struct KinematicGains {
     /// 0.04 m/s).
     pub rest_speed: f64,
     /// Acceleration the longitudinal correction may ask for, m/s^2 (0: law (5) as printed).
-    /// (5) asks for v_r + a1 e1 however large e1 is; a robot whose acceleration is limited then
+    /// Law (5) asks for v_r + a1 e1 however large e1 is; a robot whose acceleration is limited then
     /// overshoots and, for a large enough error, falls into a growing oscillation along its path
     /// (a1 = 3 with the Pioneer's 0.3 m/s^2: once |de1/dt| exceeds a_max / a1 = 0.1 m/s). With a
     /// limit A the correction a1 e1 becomes the time-optimal one beyond e_l = A / a1^2:

@@ -51,7 +51,8 @@ impl FromStr for CostMode {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct CostParams {
-    /// Which layer; default `band` (the command line uses `uniform` for Moving AI maps).
+    /// Which layer; default `band` (`plan` and `scen` use `uniform` on Moving AI maps, whose
+    /// benchmark lengths are uniform-cost; a navigation mission uses `band` on every map).
     pub mode: CostMode,
     /// Band mode: lower end of the preferred clearance band, m (inclusive); default 0.4.
     pub band_min_m: f64,
