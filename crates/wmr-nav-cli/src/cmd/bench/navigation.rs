@@ -83,7 +83,7 @@ pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
         );
     }
     for (name, mission, setup_ms) in missions(g, &cfg)? {
-        for kind in [ControllerKind::Kinematic, ControllerKind::Tsk] {
+        for kind in ControllerKind::ALL {
             let mut m = mission.clone();
             m.params.controller = kind;
             eprintln!("bench navigation: {name} / {}", kind.name());
