@@ -426,10 +426,21 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             );
         }
         if let Some(b) = best {
+            let k = cfg.kinematic;
+            let same = b.gains == [k.a1, k.a2, k.a3];
             println!(
-                "best admissible: a1 = {}, a2 = {}, a3 = {}",
-                b.gains[0], b.gains[1], b.gains[2]
+                "best admissible: a1 = {}, a2 = {}, a3 = {} ({})",
+                b.gains[0],
+                b.gains[1],
+                b.gains[2],
+                if same {
+                    "the set the table above used"
+                } else {
+                    "NOT the set the table above used"
+                }
             );
+        } else {
+            println!("no admissible set in the grid");
         }
     }
     println!("\nOne TSK controller step: {step_ns:.0} ns");
