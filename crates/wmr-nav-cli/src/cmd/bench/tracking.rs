@@ -67,7 +67,7 @@ enum MissionCheck {
     /// Not run: a better admissible set was found first.
     NotRun,
     Passed,
-    /// Failed on this map.
+    /// Failed on this map, with this controller.
     Failed(String),
 }
 
@@ -124,9 +124,10 @@ impl SweepPoint {
 
 /// The kinematic-only sweep on figure8-fast: RMS position error under nominal, mismatch and
 /// payload, and the final error from the offset start, for every gain set; then, best first
-/// among the sets that converge from the offset, the navigation missions of `bench navigation`
-/// (0.3 m/s, the built-in floor and the real maps of the data folder) with the gains, until a set
-/// passes them all: the best admissible set.
+/// among the sets that converge from the offset and keep a1 T <= [`MAX_A1_T`], the navigation
+/// missions of `bench navigation` (0.3 m/s, the built-in floor and the real maps of the data
+/// folder) with the gains and each controller, until a set passes them all: the best admissible
+/// set.
 fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
     let mut grid = Vec::new();
     for a1 in [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 10.0] {
