@@ -5,25 +5,11 @@
 use wmr_nav::cost::band::OFF_BAND;
 use wmr_nav::cost::{build, CostError, CostMode, CostParams, FREE, LETHAL};
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
-
-/// SplitMix64: a tiny seeded generator for the random grids.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-}
+use wmr_nav::sim::Rng;
 
 fn random_grid(rng: &mut Rng, w: usize, h: usize, res: f64, density: u64) -> OccupancyGrid {
     let cells = (0..w * h)
-        .map(|_| match rng.below(100) {
+        .map(|_| match rng.below(100) as u64 {
             x if x < density => Occupancy::Occupied,
             x if x < density + 5 => Occupancy::Unknown,
             _ => Occupancy::Free,
@@ -54,9 +40,9 @@ fn brute_clearance(g: &OccupancyGrid, unknown_blocked: bool) -> Vec<f64> {
 
 #[test]
 fn clearance_matches_brute_force_on_random_grids() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     for case in 0..120 {
-        let (w, h) = (1 + rng.below(24) as usize, 1 + rng.below(18) as usize);
+        let (w, h) = (1 + rng.below(24), 1 + rng.below(18));
         let res = [0.4, 0.05, 0.13][case % 3];
         let density = [0, 1, 5, 20, 60][case % 5];
         let g = random_grid(&mut rng, w, h, res, density);
@@ -244,10 +230,10 @@ fn bad_parameters_are_typed_errors() {
 
 #[test]
 fn incremental_updates_equal_full_rebuilds() {
-    let mut rng = Rng(2016);
+    let mut rng = Rng::new(2016);
     let modes = [CostMode::Uniform, CostMode::Band, CostMode::Inflation];
     for case in 0..90 {
-        let (w, h) = (3 + rng.below(40) as usize, 3 + rng.below(30) as usize);
+        let (w, h) = (3 + rng.below(40), 3 + rng.below(30));
         let res = [0.4, 0.1, 0.23][case % 3];
         let ub = case % 4 != 0;
         let mut p = CostParams { mode: modes[case % 3], ..CostParams::default() };
@@ -258,21 +244,20 @@ fn incremental_updates_equal_full_rebuilds() {
         let mut layer = build(&g, &p, ub).unwrap();
         for step in 0..6 {
             // A batch of changes: a blob near one cell, or scattered cells.
-            let n = 1 + rng.below(6) as usize;
-            let (c0, r0) = (rng.below(w as u64) as i64, rng.below(h as u64) as i64);
+            let n = 1 + rng.below(6);
+            let (c0, r0) = (rng.below(w) as i64, rng.below(h) as i64);
             let mut changed = Vec::new();
             for _ in 0..n {
                 let (col, row) = if step % 2 == 0 {
                     (c0 + rng.below(5) as i64 - 2, r0 + rng.below(5) as i64 - 2)
                 } else {
-                    (rng.below(w as u64) as i64, rng.below(h as u64) as i64)
+                    (rng.below(w) as i64, rng.below(h) as i64)
                 };
                 if !g.contains(col, row) {
                     continue;
                 }
                 let c = Cell::new(col as u32, row as u32);
-                let v = [Occupancy::Free, Occupancy::Occupied, Occupancy::Unknown]
-                    [rng.below(3) as usize];
+                let v = [Occupancy::Free, Occupancy::Occupied, Occupancy::Unknown][rng.below(3)];
                 g.set(c, v);
                 changed.push(c);
             }
@@ -300,7 +285,7 @@ fn incremental_updates_equal_full_rebuilds() {
 
 #[test]
 fn scattered_changes_on_a_large_map_equal_a_rebuild() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     for (mode, res, n) in
         [(CostMode::Band, 0.4, 3), (CostMode::Inflation, 0.1, 2), (CostMode::Band, 0.4, 60)]
     {

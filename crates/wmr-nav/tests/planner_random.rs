@@ -6,24 +6,7 @@
 
 use wmr_nav::cost::{CostMap, LETHAL, MOVES};
 use wmr_nav::plan::{astar, DStarLite};
-
-/// SplitMix64.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64 <= p
-    }
-}
+use wmr_nav::sim::Rng;
 
 fn table() -> [f64; 256] {
     let mut t = CostMap::default_table();
@@ -141,7 +124,7 @@ fn diagonal_sides(costs: &CostMap, path: &[usize]) -> Vec<usize> {
 }
 
 fn run_case(seed: u64, steps: usize) {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let map = random_map(&mut rng);
     let n = map.len();
     let mut start = rng.below(n);
@@ -220,7 +203,7 @@ fn dstar_lite_matches_astar_after_random_changes() {
 
 #[test]
 fn dstar_lite_matches_astar_on_fresh_random_maps() {
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     for case in 0..300 {
         let map = random_map(&mut rng);
         let n = map.len();

@@ -4,6 +4,7 @@ use approx::assert_relative_eq;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, SQRT_2};
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
 use wmr_nav::sense::{cast_ray, RayEnd};
+use wmr_nav::sim::Rng;
 
 /// A free `n x n` grid of 0.5 m cells at origin (-1, 2).
 fn grid(n: usize) -> OccupancyGrid {
@@ -119,31 +120,20 @@ fn starting_inside_an_obstacle_hits_at_zero() {
     assert!(seen.is_empty());
 }
 
-/// xorshift64* for seeded random maps and rays.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn matches_a_fine_march_on_random_maps() {
-    let mut rng = Rng(0x1234_5678_9abc_def1);
+    let mut rng = Rng::new(0x1234_5678_9abc_def1);
     for _ in 0..30 {
         let mut g = grid(30);
         for i in 0..g.len() {
-            if rng.next() < 0.15 {
+            if rng.uniform() < 0.15 {
                 let c = g.cell_at(i);
                 g.set(c, Occupancy::Occupied);
             }
         }
         for _ in 0..40 {
-            let from = pt(1.0 + 28.0 * rng.next(), 1.0 + 28.0 * rng.next());
-            let angle = (rng.next() - 0.5) * std::f64::consts::TAU;
+            let from = pt(1.0 + 28.0 * rng.uniform(), 1.0 + 28.0 * rng.uniform());
+            let angle = (rng.uniform() - 0.5) * std::f64::consts::TAU;
             let (r, end, seen) = cast(&g, from, angle, 6.0);
             // March in steps of 1e-4 m: the first blocked cell or the edge.
             let h = 1e-4;

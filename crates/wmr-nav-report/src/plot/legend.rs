@@ -29,7 +29,7 @@ pub(crate) struct Entry {
 const PAD: i32 = 8;
 const KEY_W: i32 = 30;
 const GAP: i32 = 8;
-pub(crate) const ROW_H: i32 = 22;
+const ROW_H: i32 = 22;
 /// Space between the entries of a legend row, px.
 const ROW_GAP: i32 = 28;
 
@@ -123,14 +123,17 @@ pub(crate) fn draw<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draws a legend as one unframed row of entries centred on `top_center` (absolute pixels) and
-/// returns the height it takes, px.
+/// The height a legend row takes, px.
+pub(crate) const ROW_BAND_H: u32 = ROW_H as u32 + 6;
+
+/// Draws a legend as one unframed row of entries centred on `top_center` (absolute pixels); it
+/// takes [`ROW_BAND_H`].
 pub(crate) fn draw_row<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     inj: &mut Injector,
     entries: &[Entry],
     top_center: (i32, i32),
-) -> Result<u32> {
+) -> Result<()> {
     let widths: Vec<i32> =
         entries.iter().map(|e| KEY_W + GAP + text_size(&e.label, LEGEND_PX).0 as i32).collect();
     let total = widths.iter().sum::<i32>() + ROW_GAP * (entries.len() as i32 - 1).max(0);
@@ -140,7 +143,7 @@ pub(crate) fn draw_row<DB: DrawingBackend>(
         draw_entry(root, inj, e, x, cy)?;
         x += w + ROW_GAP;
     }
-    Ok(ROW_H as u32 + 6)
+    Ok(())
 }
 
 fn draw_entry<DB: DrawingBackend>(

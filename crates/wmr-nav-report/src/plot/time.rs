@@ -284,7 +284,7 @@ impl Render for StackedTimePlot {
     fn fig_size(&self) -> Size {
         self.size.unwrap_or_else(|| {
             let n = self.panels.len().max(1) as u32;
-            let legend_h = if self.shared_legend { legend::ROW_H as u32 + 6 } else { 0 };
+            let legend_h = if self.shared_legend { legend::ROW_BAND_H } else { 0 };
             Size::new(
                 900,
                 (if self.title.is_empty() { 8 } else { TITLE_H })
@@ -320,8 +320,8 @@ impl Render for StackedTimePlot {
             if !entries.is_empty() {
                 let (x0, y0) = area.get_base_pixel();
                 let (w, _) = area.dim_in_pixel();
-                let h = legend::draw_row(root, inj, &entries, (x0 + w as i32 / 2, y0))?;
-                area = area.split_vertically(h).1;
+                legend::draw_row(root, inj, &entries, (x0 + w as i32 / 2, y0))?;
+                area = area.split_vertically(legend::ROW_BAND_H).1;
             }
         }
         let x = time_range(self.panels.iter().flat_map(|p| p.series.iter()), self.x_range);

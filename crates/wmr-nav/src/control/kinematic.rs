@@ -199,13 +199,8 @@ mod tests {
     }
 
     fn m1_never_increases_with(g: KinematicGains) {
-        let mut seed = 0x1234_5678_u64;
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::sim::Rng::new(0x1234_5678);
+        let mut rnd = || rng.uniform();
         for _ in 0..2000 {
             let e = [rnd() - 0.5, rnd() - 0.5, (rnd() - 0.5) * 6.0];
             let r = RefState {

@@ -341,19 +341,20 @@ impl DStarLite {
                 continue;
             }
             self.stats.expansions += 1;
+            // u's predecessors (the graph is undirected) and the cost of entering u.
+            let c_in = self.costs.penalty(u);
+            let goal = self.goal;
+            let mut preds = [(0usize, 0.0f64); 8];
+            let mut np = 0;
+            for_each_neighbor(&self.costs, u, |s, step| {
+                preds[np] = (s, step);
+                np += 1;
+            });
             if gu > top.rhs {
                 // Overconsistent: u's goal distance is now known.
                 let gnew = top.rhs;
                 self.g[u] = gnew;
                 self.open.remove(u);
-                let c_in = self.costs.penalty(u);
-                let goal = self.goal;
-                let mut preds = [(0usize, 0.0f64); 8];
-                let mut np = 0;
-                for_each_neighbor(&self.costs, u, |s, step| {
-                    preds[np] = (s, step);
-                    np += 1;
-                });
                 for &(s, step) in &preds[..np] {
                     if s != goal {
                         let cand = (step + c_in) + gnew;
@@ -367,14 +368,6 @@ impl DStarLite {
                 let gold = gu;
                 self.g[u] = f64::INFINITY;
                 self.set_rhs(u, top.rhs);
-                let c_in = self.costs.penalty(u);
-                let goal = self.goal;
-                let mut preds = [(0usize, 0.0f64); 8];
-                let mut np = 0;
-                for_each_neighbor(&self.costs, u, |s, step| {
-                    preds[np] = (s, step);
-                    np += 1;
-                });
                 for &(s, step) in &preds[..np] {
                     if s != goal && self.rhs(s) == (step + c_in) + gold {
                         let r = self.compute_rhs(s);

@@ -21,6 +21,7 @@ use thiserror::Error;
 
 use super::raycast::{cast_ray, RayEnd};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
+use crate::sim::rng::splitmix64;
 use crate::traj::wrap_angle;
 
 /// Which sensor.
@@ -317,14 +318,6 @@ fn spread(fov: f64, n: usize) -> Vec<f64> {
         return (0..n).map(|i| wrap_angle(i as f64 * TAU / n as f64)).collect();
     }
     (0..n).map(|i| -0.5 * fov + fov * i as f64 / (n - 1) as f64).collect()
-}
-
-/// SplitMix64 step (Steele, Lea and Flood 2014).
-fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
 }
 
 #[cfg(test)]

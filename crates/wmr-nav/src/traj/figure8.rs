@@ -104,9 +104,14 @@ impl Blend {
         let y = (p - 4.0 * z) / 2.0;
         let x = b0 - y - z;
         let c = [x, y / (a * a), z / (a * a * a * a)];
-        let mut b = Self { c, a, half_length: 0.0, half_time: (a / r).asin() / w0 };
+        let mut b = Self { c, a, half_length: 0.0, half_time: Self::half_time(r, a, w0) };
         b.half_length = b.arc(a);
         b
+    }
+
+    /// Half the time the arcs replaced by a blend of half-width `a` take, s.
+    fn half_time(r: f64, a: f64, w0: f64) -> f64 {
+        (a / r).asin() / w0
     }
 
     /// n, n', n'', n''' at u.
@@ -217,12 +222,12 @@ impl Figure8 {
             // Junctions at s = P/2 + kP, k = 0 .. 2 eights - 1.
             let k = ((s - 0.5 * p) / p).round();
             let last = 2.0 * f64::from(self.eights) - 1.0;
-            if (0.0..=last).contains(&k) {
+            let ds = s - (0.5 * p + k * p);
+            // The window's half-width in time first: the blend (a quadrature) only inside it.
+            if (0.0..=last).contains(&k) && ds.abs() < Blend::half_time(r, self.junction_blend, w0)
+            {
                 let blend = Blend::new(r, self.junction_blend, w0);
-                let ds = s - (0.5 * p + k * p);
-                if ds.abs() < blend.half_time {
-                    return self.blended(&blend, ds, k as i64 % 2 == 0);
-                }
+                return self.blended(&blend, ds, k as i64 % 2 == 0);
             }
         }
         let tau = s.rem_euclid(2.0 * p);

@@ -32,6 +32,7 @@ use wmr_nav::cost::{CostMap, CostParams, FREE, LETHAL, SQRT2};
 use wmr_nav::map::movingai::{self, Scenario};
 use wmr_nav::map::MapParams;
 use wmr_nav::plan::{astar, AStarResult, DStarLite};
+use wmr_nav::sim::Rng;
 
 /// Options of `wmr-nav bench planner`.
 #[derive(Debug, clap::Args)]
@@ -70,21 +71,6 @@ const PEER_CROP: usize = 24;
 const QUICK_NAV_MAX_CELLS: usize = 70_000;
 /// Navigation runs skip maps larger than this by default (cells): repeated A* on them is slow.
 const NAV_MAX_CELLS: usize = 300_000;
-
-/// SplitMix64, for the seeded samples and obstacles.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 /// f64 cost with the total order, for the `pathfinding` crate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -216,7 +202,7 @@ fn sample(case: &MapCase, k: usize, seed: u64) -> (Vec<usize>, usize) {
         .iter()
         .max_by(|&&a, &&b| case.scens[a].optimal.total_cmp(&case.scens[b].optimal))
         .unwrap_or(&0);
-    let mut rng = Rng(seed ^ fxhash(&case.name));
+    let mut rng = Rng::new(seed ^ fxhash(&case.name));
     let mut picked: Vec<usize> = Vec::new();
     while picked.len() < k.min(with_path.len()) {
         let i = with_path[rng.below(with_path.len())];
@@ -407,7 +393,7 @@ fn blobs(case: &MapCase, s: usize, g: usize, seed: u64) -> CostMap {
             let mut truth = map.clone();
             let free: Vec<usize> = (0..map.len()).filter(|&i| !map.is_blocked(i)).collect();
             let target = (free.len() as f64 * BLOB_FRACTION) as usize;
-            let mut rng = Rng(seed ^ fxhash(&case.name) ^ 0xb10b);
+            let mut rng = Rng::new(seed ^ fxhash(&case.name) ^ 0xb10b);
             let mut added = 0;
             let mut guard = 0;
             while added < target && guard < 100 * target + 100 {
@@ -678,7 +664,7 @@ fn building_case(spec: &str, name: &str, pairs: usize, seed: u64) -> anyhow::Res
         .with_context(|| format!("cannot build the band cost layer of {spec}"))?;
     let costs = layer.costmap().clone();
     let free: Vec<usize> = (0..costs.len()).filter(|&i| !costs.is_blocked(i)).collect();
-    let mut rng = Rng(seed ^ fxhash(name));
+    let mut rng = Rng::new(seed ^ fxhash(name));
     let mut scens = Vec::new();
     let mut tries = 0;
     while scens.len() < pairs + 1 && tries < 50 * (pairs + 1) && !free.is_empty() {
