@@ -29,8 +29,10 @@ pub fn one_line(e: &anyhow::Error) -> String {
 }
 
 use anyhow::{bail, Context};
+use wmr_nav::config::Config;
 use wmr_nav::cost::{CostLayer, CostMode, CostParams};
 use wmr_nav::map::{MapParams, OccupancyGrid};
+use wmr_nav::mission::Site;
 
 /// Map-loading flags shared by `plan`, `navigate` and `demo`.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -62,18 +64,16 @@ pub enum UnknownArg {
 }
 
 impl MapArgs {
-    /// The `[map]` section with the command-line overrides applied.
-    pub fn params(&self, base: MapParams) -> MapParams {
-        MapParams {
-            cell_size: self.cell_size.or(base.cell_size),
-            occupied_thresh: self.occupied_thresh.or(base.occupied_thresh),
-            free_thresh: self.free_thresh.or(base.free_thresh),
-            resolution: self.resolution.or(base.resolution),
-            unknown_blocked: match self.unknown {
-                Some(UnknownArg::Blocked) => true,
-                Some(UnknownArg::Free) => false,
-                None => base.unknown_blocked,
-            },
+    /// Merges the flags that are given into the `[map]` table.
+    pub fn merge_into(&self, map: &mut MapParams) {
+        map.cell_size = self.cell_size.or(map.cell_size);
+        map.occupied_thresh = self.occupied_thresh.or(map.occupied_thresh);
+        map.free_thresh = self.free_thresh.or(map.free_thresh);
+        map.resolution = self.resolution.or(map.resolution);
+        match self.unknown {
+            Some(UnknownArg::Blocked) => map.unknown_blocked = true,
+            Some(UnknownArg::Free) => map.unknown_blocked = false,
+            None => {}
         }
     }
 }
@@ -92,17 +92,11 @@ pub fn is_movingai(spec: &str) -> bool {
     spec.to_ascii_lowercase().ends_with(".map")
 }
 
-/// The cost mode: the flag, else the config's if it sets one, else `uniform` for Moving AI maps
-/// and `band` otherwise.
-pub fn cost_mode(
-    flag: Option<CostMode>,
-    config_sets_mode: bool,
-    base: CostMode,
-    spec: &str,
-) -> CostMode {
-    match flag {
+/// The cost mode of a one-shot plan: the flag, else the config's if it sets one, else `uniform`
+/// for Moving AI maps (whose benchmark lengths are uniform-cost) and `band` otherwise.
+pub fn plan_cost_mode(flag: Option<CostMode>, config: Option<CostMode>, spec: &str) -> CostMode {
+    match flag.or(config) {
         Some(m) => m,
-        None if config_sets_mode => base,
         None if is_movingai(spec) => CostMode::Uniform,
         None => CostMode::Band,
     }
@@ -141,21 +135,28 @@ pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> 
     Ok(())
 }
 
-/// The tracking configuration from the `[robot]`, `[kinematic]`, `[inverse_dynamics]`, `[tsk]`,
-/// `[sim]` and `[scenario]` tables, validated.
-pub fn track_config(cfg: &crate::config::ConfigFile) -> anyhow::Result<wmr_nav::sim::TrackConfig> {
-    let tc = wmr_nav::sim::TrackConfig {
-        robot: cfg.section("robot")?,
-        kinematic: cfg.section("kinematic")?,
-        controllers: wmr_nav::control::ControllerParams {
-            inverse_dynamics: cfg.section("inverse_dynamics")?,
-            tsk: cfg.section("tsk")?,
-        },
-        sim: cfg.section("sim")?,
-        scenario: cfg.section("scenario")?,
+/// The configuration: `--config FILE` (read and validated) or the defaults, with `--seed`
+/// merged in.
+pub fn load_config(g: &GlobalArgs) -> anyhow::Result<Config> {
+    let mut c = match &g.config {
+        Some(path) => Config::from_path(path)?,
+        None => Config::default(),
     };
-    tc.validate().context("configuration")?;
-    Ok(tc)
+    if let Some(seed) = g.seed {
+        c.sim.seed = seed;
+    }
+    Ok(c)
+}
+
+/// The mission site of a map spec: the built-in floor with its own start, goal, known points and
+/// obstacles, or a map file with nothing of its own. The map is loaded with `params`.
+pub fn load_site(spec: &str, params: &MapParams) -> anyhow::Result<Site> {
+    let map = load_map(spec, params)?;
+    Ok(if spec == wmr_nav::map::floor::FLOOR_SPEC {
+        Site { map, ..Site::floor() }
+    } else {
+        Site::new(map)
+    })
 }
 
 /// Creates the output folder (and parents) and checks it can be written to.

@@ -84,7 +84,7 @@ pub fn plan_figures(
         ..ScalarField::new("entry penalty [cells]", values)
     };
     let mut costs = MapPlot::new(
-        format!("Cost layer ({}) and path", layer.params().mode),
+        format!("Cost layer ({}) and path", layer.params().mode()),
         raster(grid)?.with_scalar(field),
     )
     .with_path(MapPath::new("path", pts, LineStyle::solid(palette::BLUE).width(2)));
@@ -244,8 +244,7 @@ pub fn mission_outputs(
     dir: &Path,
     m: &Mission,
     r: &MissionResult,
-    summary: &serde_json::Value,
-    _cfg: &crate::config::ConfigFile,
+    summary: &wmr_nav::mission::MissionSummary,
 ) -> anyhow::Result<()> {
     let mut csv = Vec::new();
     r.log.write_csv(&mut csv)?;

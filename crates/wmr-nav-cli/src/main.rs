@@ -4,8 +4,8 @@
 mod alloc_count;
 mod cmd;
 mod common;
-mod config;
 mod figures;
+mod mission_spec;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -38,7 +38,7 @@ enum Command {
     Navigate(cmd::navigate::Args),
     /// Benchmarks, side by side with the baselines.
     Bench(cmd::bench::Args),
-    /// Print the default configuration as TOML.
+    /// Print the default configuration as TOML, every key documented (or its JSON Schema).
     Config(cmd::config::Args),
 }
 

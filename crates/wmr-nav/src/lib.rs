@@ -6,6 +6,7 @@
 //!
 //! | module | what it holds | paper |
 //! |---|---|---|
+//! | [`config`] | the one typed configuration (every TOML table), its JSON Schema | - |
 //! | [`map`] | occupancy grids, ROS / Moving AI loaders, the built-in floor | Sect. 4, Fig. 3, Example 2 |
 //! | [`cost`] | the planner's graph and the wall-clearance cost layers | Sect. 4, Figs. 3-4 |
 //! | [`plan`] | improved D* Lite and the A* oracle | Sect. 4, eq. (34), Steps 1-4 |
@@ -14,9 +15,11 @@
 //! | [`control`] | kinematic backstepping law and the dynamic controllers | eqs. (3)-(5), (13)-(22) |
 //! | [`sim`] | the closed-loop simulator, odometry, scenarios | Sect. 5 |
 //! | [`sense`] | the range sensor that discovers obstacles | Sect. 4, Step 3 |
+//! | [`mission`] | the navigation mission: built from a config and a map, stepped, with events | Example 2, Figs. 12-13 |
 //! | [`metrics`] | tracking-error metrics | Sect. 5 |
 #![deny(missing_docs)]
 
+pub mod config;
 pub mod control;
 pub mod cost;
 pub mod map;

@@ -69,6 +69,36 @@ fn rms(sum_sq: f64, n: usize) -> f64 {
     }
 }
 
+/// A tracking run's names and metrics, as `wmr-nav track --json` prints them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// The reference trajectory's name.
+    pub trajectory: String,
+    /// The dynamic controller's name.
+    pub controller: String,
+    /// The scenario's name.
+    pub scenario: String,
+    /// The seed of the run, where it matters to the reader.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// The metrics.
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+impl RunSummary {
+    /// The summary of `log` (its names) with its metrics `m`.
+    pub fn new(log: &Log, metrics: Metrics, seed: Option<u64>) -> Self {
+        Self {
+            trajectory: log.trajectory.clone(),
+            controller: log.controller.clone(),
+            scenario: log.scenario.clone(),
+            seed,
+            metrics,
+        }
+    }
+}
+
 impl Metrics {
     /// The metrics of `log`.
     pub fn of(log: &Log) -> Self {

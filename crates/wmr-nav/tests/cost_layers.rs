@@ -154,7 +154,7 @@ fn band_penalty_gives_the_same_metric_cost_at_any_cell_size() {
 
 #[test]
 fn inflation_follows_the_nav2_formula() {
-    let p = CostParams { mode: CostMode::Inflation, ..CostParams::default() };
+    let p = CostParams { mode: Some(CostMode::Inflation), ..CostParams::default() };
     let g = hallway(5, 4, 0.4);
     let l = build(&g, &p, true).unwrap();
     // Rows: wall, 0.2 m (< 0.25: lethal), 0.6 m, 1.0 m (>= inflation radius: free).
@@ -197,7 +197,7 @@ fn band_lethal_radius_is_optional() {
 #[test]
 fn uniform_has_octile_costs_only() {
     let g = hallway(5, 4, 0.4);
-    let p = CostParams { mode: CostMode::Uniform, ..CostParams::default() };
+    let p = CostParams { mode: Some(CostMode::Uniform), ..CostParams::default() };
     let l = build(&g, &p, true).unwrap();
     assert!(l.costmap().levels().iter().all(|&v| v == FREE || v == LETHAL));
     let a = g.index(Cell::new(0, 1));
@@ -223,7 +223,7 @@ fn bad_parameters_are_typed_errors() {
     assert!(matches!("astar".parse::<CostMode>(), Err(CostError::UnknownMode { .. })));
     let toml_mode: CostParams =
         toml::from_str("mode = \"inflation\"\nrobot_radius_m = 0.3").unwrap();
-    assert_eq!(toml_mode.mode, CostMode::Inflation);
+    assert_eq!(toml_mode.mode, Some(CostMode::Inflation));
     assert!(toml::from_str::<CostParams>("mode = \"wide\"").is_err());
     assert!(toml::from_str::<CostParams>("radius = 1").is_err());
 }
@@ -236,7 +236,7 @@ fn incremental_updates_equal_full_rebuilds() {
         let (w, h) = (3 + rng.below(40), 3 + rng.below(30));
         let res = [0.4, 0.1, 0.23][case % 3];
         let ub = case % 4 != 0;
-        let mut p = CostParams { mode: modes[case % 3], ..CostParams::default() };
+        let mut p = CostParams { mode: Some(modes[case % 3]), ..CostParams::default() };
         if case % 5 == 0 {
             p.band_lethal_radius_m = Some(0.3);
         }
@@ -289,7 +289,7 @@ fn scattered_changes_on_a_large_map_equal_a_rebuild() {
     for (mode, res, n) in
         [(CostMode::Band, 0.4, 3), (CostMode::Inflation, 0.1, 2), (CostMode::Band, 0.4, 60)]
     {
-        let p = CostParams { mode, ..CostParams::default() };
+        let p = CostParams { mode: Some(mode), ..CostParams::default() };
         let mut g = random_grid(&mut rng, 300, 200, res, 3);
         let mut layer = build(&g, &p, true).unwrap();
         // `n` groups of a few cells each, spread over the whole map (60 groups exceed the number

@@ -354,7 +354,7 @@ fn replan_while_turning_then_a_long_straight_never_brakes_beyond_the_limits() {
     path.extend((0..=20).map(|k| [1.45, 1.05 + 0.1 * k as f64]));
     path.extend((1..=216).map(|k| [1.45 + 0.1 * k as f64, 3.05]));
     let goal = path[path.len() - 1];
-    let params = PathToTrajectoryParams { shortcut_margin_m: 0.15, ..params() };
+    let params = PathToTrajectoryParams { shortcut_margin_m: Some(0.15), ..params() };
     let start = StartState { pose: [1.55, 1.07, 0.235], v: 0.224, omega: 0.555 };
     let tr = from_path_with_initial_state(&path, &g, &start, &lim(), &params).unwrap();
     let s = tr.samples();

@@ -5,16 +5,18 @@
 //! closing a hallway.
 
 use crate::common::{self, GlobalArgs, MapArgs};
-use crate::config::ConfigFile;
 use crate::figures;
+use crate::mission_spec::{self, MissionSpec};
 use anyhow::Context;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
+use wmr_nav::config::Config;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::metrics::Metrics;
-use wmr_nav::mission::{self, Mission, MissionResult, Shape};
+use wmr_nav::metrics::RunSummary;
+use wmr_nav::mission::{self, Mission, MissionResult, MissionSummary};
 use wmr_nav::sim::{Log, Scenario, TrackConfig};
 use wmr_nav::traj::Figure8;
 use wmr_nav_report::html::{Better, MetricRow};
@@ -43,15 +45,6 @@ pub struct Args {
 const TRAJECTORIES: [&str; 2] = ["figure8", "figure8-fast"];
 const SCENARIOS: [Scenario; 2] = [Scenario::Nominal, Scenario::All];
 
-/// Obstacles of the built-in floor's demo: a wall closing the cross hallway (so the first plan
-/// fails and the robot goes round by the east hallway) and a bin in the north hallway.
-pub fn floor_obstacles() -> Vec<Shape> {
-    vec![
-        Shape::Rect { x0: 19.6, y0: 9.0, x1: 21.2, y1: 9.6 },
-        Shape::Circle { x: 28.0, y: 21.4, r: 0.3 },
-    ]
-}
-
 struct Example1 {
     runs: Vec<(String, Scenario, ControllerKind, Log, Metrics)>,
 }
@@ -65,11 +58,9 @@ struct Example2 {
 /// Runs the command.
 pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let t0 = Instant::now();
-    let cfg = ConfigFile::load(g.config.as_deref())?;
-    let mut track = common::track_config(&cfg)?;
-    if let Some(seed) = g.seed {
-        track.sim.seed = seed;
-    }
+    let mut config = common::load_config(g)?;
+    a.map_args.merge_into(&mut config.map);
+    let track = config.track();
     let out = a.out.clone();
     common::ensure_out_dir(&out)?;
     let (ex1_dir, ex2_dir) = (out.join("example1"), out.join("example2"));
@@ -80,7 +71,14 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     bar.set_message("Example 1: eight-shaped trajectory, 3 controllers x 2 scenarios x 2 eights");
     let ex1 = example1(&track)?;
     bar.set_message("Example 2: navigation mission");
-    let mission = example2_mission(g, &a, &cfg)?;
+    let spec = MissionSpec {
+        map: a.map.as_deref().unwrap_or(wmr_nav::map::floor::FLOOR_SPEC),
+        start: a.start.as_deref(),
+        goal: a.goal.as_deref(),
+        example2: true,
+        ..MissionSpec::default()
+    };
+    let mission = mission_spec::build(&spec, &config)?;
     let results: Vec<(ControllerKind, MissionResult)> = ControllerKind::ALL
         .par_iter()
         .map(|&k| {
@@ -97,9 +95,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     bar.set_message("writing figures, logs and the report");
     write_example1(&ex1_dir, &ex1)?;
     write_example2(&ex2_dir, &ex2)?;
-    let report = build_report(&ex1, &ex2, &cfg, t0.elapsed().as_secs_f64())?;
+    let report = build_report(&ex1, &ex2, &config, t0.elapsed().as_secs_f64())?;
     report.write(out.join("report.html")).context("report.html")?;
-    let summary = summary_json(&ex1, &ex2);
+    let summary = summary(&ex1, &ex2);
     common::write_atomic(
         &out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?.as_bytes(),
@@ -107,7 +105,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
 
     if g.json {
-        println!("{summary}");
+        println!("{}", serde_json::to_string(&summary)?);
     } else {
         print_summary(&ex1, &ex2);
         println!("\nreport: {}", out.join("report.html").display());
@@ -134,55 +132,6 @@ fn example1(track: &TrackConfig) -> anyhow::Result<Example1> {
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
     Ok(Example1 { runs })
-}
-
-/// The mission of Example 2 (the built-in floor with its obstacles, or a real map with a chosen
-/// start, goal and corridor-closing obstacle).
-pub fn example2_mission(g: &GlobalArgs, a: &Args, cfg: &ConfigFile) -> anyhow::Result<Mission> {
-    let spec = a.map.clone().unwrap_or_else(|| wmr_nav::map::floor::FLOOR_SPEC.to_string());
-    let nav = crate::cmd::navigate::Args {
-        map: spec.clone(),
-        start: a.start.clone(),
-        goal: a.goal.clone(),
-        world: None,
-        controller: None,
-        scenario: None,
-        cost: None,
-        out: None,
-        map_args: a.map_args.clone(),
-    };
-    if a.map.is_none() || (a.start.is_some() && a.goal.is_some()) {
-        let mut m = crate::cmd::navigate::mission_from(g, &nav, cfg)?;
-        if m.params.obstacles.is_empty() && a.map.is_none() {
-            m.params.obstacles = floor_obstacles();
-        }
-        return Ok(m);
-    }
-    // A real map without start and goal: choose them, then close a corridor of the first plan.
-    let map_params = a.map_args.params(cfg.section("map")?);
-    let grid = common::load_map(&spec, &map_params)?;
-    let base = crate::cmd::navigate::mission_cost(cfg, &spec, None)?;
-    let layer = common::build_costs(&grid, &base, map_params.unknown_blocked)?;
-    let (s, t) = mission::setup::far_apart_pair(&grid, &layer, base.band_min_m.max(0.5))
-        .with_context(|| format!("map `{spec}`: no two free places with 0.5 m of clearance"))?;
-    let fmt = |p: [f64; 2]| format!("{},{}", p[0], p[1]);
-    let nav = crate::cmd::navigate::Args { start: Some(fmt(s)), goal: Some(fmt(t)), ..nav };
-    let mut m = crate::cmd::navigate::mission_from(g, &nav, cfg)?;
-    if m.params.obstacles.is_empty() {
-        let (si, gi) = (
-            grid.index(grid.world_to_cell(s).unwrap_or_default()),
-            grid.index(grid.world_to_cell(t).unwrap_or_default()),
-        );
-        let mut p = wmr_nav::plan::DStarLite::new(layer.costmap().clone(), si, gi)?;
-        if p.compute() {
-            if let Some(path) = p.path() {
-                if let Some(wall) = mission::setup::corridor_closure(&grid, &layer, &path) {
-                    m.params.obstacles.push(wall);
-                }
-            }
-        }
-    }
-    Ok(m)
 }
 
 fn log_name(t: &str, s: Scenario, k: ControllerKind) -> String {
@@ -294,7 +243,7 @@ fn metrics_table(caption: &str, runs: &[(&str, &Metrics)]) -> MetricsTable {
 fn build_report(
     ex1: &Example1,
     ex2: &Example2,
-    cfg: &ConfigFile,
+    config: &Config,
     elapsed: f64,
 ) -> anyhow::Result<Report> {
     let tsk = ex2.results.iter().find(|(k, _)| *k == ControllerKind::Tsk).map(|(_, r)| r);
@@ -310,10 +259,7 @@ fn build_report(
         .summary("Example 1, figure8 / nominal, kinematic-only", mm(find("figure8", Scenario::Nominal, ControllerKind::Kinematic)));
     if let Some(r) = tsk {
         report = report
-            .summary(
-                "Example 2, TSK",
-                if r.reached_goal { "reached the goal".to_string() } else { r.reason.clone() },
-            )
+            .summary("Example 2, TSK", r.reason.to_string())
             .summary("Example 2 replans / collisions", format!("{} / {}", r.replans, r.collisions))
             .summary("Example 2 distance", format!("{:.1} m in {:.0} s", r.distance_m, r.time_s));
     }
@@ -432,7 +378,7 @@ fn build_report(
     s2 = s2.metrics(t2);
     if let Some(r) = tsk {
         s2 = s2.key_values([
-            ("why the run ended (TSK)".to_string(), r.reason.clone()),
+            ("why the run ended (TSK)".to_string(), r.reason.to_string()),
             ("odometry corrections".to_string(), r.corrections.len().to_string()),
             (
                 "cells found blocked that the map showed free".to_string(),
@@ -444,13 +390,9 @@ fn build_report(
             ),
         ]);
     }
-    let mut cfg_text = crate::cmd::config::default_toml()?;
-    if !cfg.is_empty() {
-        cfg_text = format!(
-            "# a configuration file was given; its values override these defaults\n{cfg_text}"
-        );
-    }
-    let s3 = Section::new("Configuration").paragraph("The defaults this run used (wmr-nav config prints them; --config FILE overrides any of them).").code("config.toml", cfg_text);
+    let s3 = Section::new("Configuration")
+        .paragraph("The configuration this run used, every key under its documentation (wmr-nav config prints the defaults; --config FILE overrides any of them).")
+        .code("config.toml", config.annotated());
     Ok(report
         .section(s1)
         .section(s2)
@@ -458,32 +400,39 @@ fn build_report(
         .footer(format!("Generated by wmr-nav {} in {elapsed:.1} s.", env!("CARGO_PKG_VERSION"))))
 }
 
-fn summary_json(ex1: &Example1, ex2: &Example2) -> serde_json::Value {
-    let e1: Vec<serde_json::Value> = ex1
-        .runs
-        .iter()
-        .map(|(t, s, k, _, m)| {
-            let mut v = serde_json::to_value(m).unwrap_or_default();
-            if let Some(o) = v.as_object_mut() {
-                o.insert("trajectory".into(), t.clone().into());
-                o.insert("scenario".into(), s.name().into());
-                o.insert("controller".into(), k.name().into());
-            }
-            v
-        })
-        .collect();
-    let e2: Vec<serde_json::Value> = ex2
-        .results
-        .iter()
-        .map(|(k, r)| {
-            let mut v = crate::cmd::navigate::summary_json(r);
-            if let Some(o) = v.as_object_mut() {
-                o.insert("controller".into(), k.name().into());
-            }
-            v
-        })
-        .collect();
-    serde_json::json!({ "example1": e1, "example2": e2, "example2_map": ex2.name })
+/// One mission of Example 2 in `summary.json`.
+#[derive(serde::Serialize)]
+struct ControllerMission {
+    controller: &'static str,
+    #[serde(flatten)]
+    summary: MissionSummary,
+}
+
+/// What `summary.json` holds and `--json` prints.
+#[derive(serde::Serialize)]
+struct DemoSummary {
+    example1: Vec<RunSummary>,
+    example2: Vec<ControllerMission>,
+    example2_map: String,
+}
+
+fn summary(ex1: &Example1, ex2: &Example2) -> DemoSummary {
+    DemoSummary {
+        example1: ex1
+            .runs
+            .iter()
+            .map(|(t, _, _, log, m)| RunSummary {
+                trajectory: t.clone(),
+                ..RunSummary::new(log, *m, None)
+            })
+            .collect(),
+        example2: ex2
+            .results
+            .iter()
+            .map(|(k, r)| ControllerMission { controller: k.name(), summary: r.summary() })
+            .collect(),
+        example2_map: ex2.name.clone(),
+    }
 }
 
 fn print_summary(ex1: &Example1, ex2: &Example2) {

@@ -1,14 +1,13 @@
 //! `wmr-nav plan`: one path on a map with the improved D* Lite (or A*), as JSON, CSV and figures.
 
 use crate::common::{self, GlobalArgs, MapArgs};
-use crate::config::ConfigFile;
 use anyhow::{bail, Context};
 use serde_json::json;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 use wmr_nav::cost::{CostMode, CostParams};
-use wmr_nav::map::{Cell, MapParams, OccupancyGrid};
+use wmr_nav::map::{Cell, OccupancyGrid};
 use wmr_nav::plan::{astar, DStarLite};
 
 /// Frame of `--start`, `--goal` and the output path.
@@ -63,13 +62,13 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
-    let cfg = ConfigFile::load(g.config.as_deref())?;
-    let map_params = a.map_args.params(cfg.section::<MapParams>("map")?);
-    let base_cost: CostParams = cfg.section("cost")?;
+    let mut config = common::load_config(g)?;
+    a.map_args.merge_into(&mut config.map);
+    let map_params = config.map.clone();
     let cost_params = CostParams {
-        mode: common::cost_mode(a.cost, cfg.has_key("cost", "mode"), base_cost.mode, &a.map),
-        robot_radius_m: a.robot_radius.unwrap_or(base_cost.robot_radius_m),
-        ..base_cost
+        mode: Some(common::plan_cost_mode(a.cost, config.cost.mode, &a.map)),
+        robot_radius_m: a.robot_radius.unwrap_or(config.cost.robot_radius_m),
+        ..config.cost.clone()
     };
     let grid = common::load_map(&a.map, &map_params)?;
     let frame =
@@ -121,7 +120,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         "expansions": expansions,
         "planning_ms": planning_ms,
         "algo": match a.algo { Algo::DstarLite => "dstar-lite", Algo::Astar => "astar" },
-        "cost_mode": cost_params.mode.as_str(),
+        "cost_mode": cost_params.mode().as_str(),
         "map": { "width": grid.width(), "height": grid.height(), "resolution": grid.resolution(), "origin": grid.origin() },
     });
     if g.json {

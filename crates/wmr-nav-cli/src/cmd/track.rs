@@ -1,14 +1,13 @@
 //! `wmr-nav track`: tracks a reference trajectory in simulation and reports the metrics.
 
 use crate::common::GlobalArgs;
-use crate::config::ConfigFile;
 use crate::figures;
 use anyhow::Context;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use wmr_nav::control::{ControllerKind, ControllerParams};
-use wmr_nav::metrics::Metrics;
-use wmr_nav::sim::{Log, Scenario, TrackConfig};
+use wmr_nav::control::ControllerKind;
+use wmr_nav::metrics::{Metrics, RunSummary};
+use wmr_nav::sim::{Scenario, TrackConfig};
 use wmr_nav::traj::{load_csv, Figure8, Trajectory};
 
 /// Arguments of `wmr-nav track`.
@@ -30,25 +29,10 @@ pub struct Args {
     pub out: Option<PathBuf>,
 }
 
-/// Reads the tables a tracking run uses (`[robot]`, `[kinematic]`, `[tsk]`, `[inverse_dynamics]`,
-/// `[sim]`, `[scenario]`) and applies `--seed`; validates everything.
+/// The tables a tracking run uses (`[robot]`, `[kinematic]`, `[tsk]`, `[inverse_dynamics]`,
+/// `[sim]`, `[scenario]`), with `--seed` applied.
 pub fn load_track_config(g: &GlobalArgs) -> anyhow::Result<TrackConfig> {
-    let file = ConfigFile::load(g.config.as_deref())?;
-    let mut cfg = TrackConfig {
-        robot: file.section("robot")?,
-        kinematic: file.section("kinematic")?,
-        controllers: ControllerParams {
-            inverse_dynamics: file.section("inverse_dynamics")?,
-            tsk: file.section("tsk")?,
-        },
-        sim: file.section("sim")?,
-        scenario: file.section("scenario")?,
-    };
-    if let Some(seed) = g.seed {
-        cfg.sim.seed = seed;
-    }
-    cfg.validate().context("invalid configuration")?;
-    Ok(cfg)
+    Ok(crate::common::load_config(g)?.track())
 }
 
 /// A trajectory by name or CSV path.
@@ -62,18 +46,6 @@ pub fn trajectory(name: &str) -> anyhow::Result<Box<dyn Trajectory>> {
     })
 }
 
-/// The `--json` object of a run: names, seed and every metric.
-pub fn summary_json(log: &Log, m: &Metrics, seed: u64) -> serde_json::Value {
-    let mut v = serde_json::to_value(m).unwrap_or_default();
-    if let Some(o) = v.as_object_mut() {
-        o.insert("trajectory".into(), log.trajectory.clone().into());
-        o.insert("controller".into(), log.controller.clone().into());
-        o.insert("scenario".into(), log.scenario.clone().into());
-        o.insert("seed".into(), seed.into());
-    }
-    v
-}
-
 /// Runs the command.
 pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let kind: ControllerKind = a.controller.parse()?;
@@ -82,7 +54,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let traj = trajectory(&a.trajectory)?;
     let log = wmr_nav::sim::run(traj.as_ref(), &a.trajectory, kind, scenario, &cfg)?;
     let m = Metrics::of(&log);
-    let summary = summary_json(&log, &m, cfg.sim.seed);
+    let summary = RunSummary::new(&log, m, Some(cfg.sim.seed));
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let mut csv = Vec::with_capacity(log.records.len() * 300);
@@ -119,7 +91,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         }
     }
     if g.json {
-        println!("{summary}");
+        println!("{}", serde_json::to_string(&summary)?);
     } else {
         println!(
             "{} / {} / {}: {} samples, {:.1} s",

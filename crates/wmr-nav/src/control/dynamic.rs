@@ -45,7 +45,7 @@ pub trait DynamicController: Send {
 }
 
 /// Which dynamic controller, as named on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum ControllerKind {
     /// No dynamic controller: V_d = V_c.

@@ -16,7 +16,7 @@ use crate::robot::{DynParams, Limits};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the `inverse-dynamics` controller (the `[inverse_dynamics]` table).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct InverseDynamicsParams {
     /// Lambda, Hurwitz, 1/s, row-major. Default [[-5, 0], [0, -5]] (the TSK default).

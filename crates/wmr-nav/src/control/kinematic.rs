@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 /// controllers (the set is shared by all three). Kanayama's (10, 64, 16) track the
 /// paper's slow eight well but are unstable on the fast one with this plant and a 100 ms sample:
 /// a1 = 10 1/s is too fast a loop for the 0.26 s velocity lag of (6) plus the zero-order hold.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct KinematicGains {
     /// a1, gain on the longitudinal error e1, 1/s. Default 5.

@@ -56,7 +56,9 @@ use serde::{Deserialize, Serialize};
 pub const RULES: usize = 16;
 
 /// Where the virtual linearized system (13) is expanded.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema, Default,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum OperatingPoint {
     /// V_o = V_do = 0 (default).
@@ -67,7 +69,7 @@ pub enum OperatingPoint {
 }
 
 /// Parameters of the TSK controller (the `[tsk]` table).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct TskParams {
     /// Lambda of (19), Hurwitz, 1/s, row-major. Default [[-5, 0], [0, -5]].

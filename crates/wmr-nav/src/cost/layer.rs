@@ -33,7 +33,7 @@ enum Rule {
 
 impl Rule {
     fn new(params: &CostParams, resolution: f64) -> Self {
-        match params.mode {
+        match params.mode() {
             CostMode::Uniform => Rule::Uniform,
             CostMode::Band => Rule::Band(BandRule::new(params, resolution)),
             CostMode::Inflation => Rule::Inflation(InflationRule::new(params, resolution)),
@@ -396,7 +396,7 @@ mod tests {
         let mut g = OccupancyGrid::new(3, 2, 1.0, [0.0, 0.0], Occupancy::Free);
         g.set(Cell::new(1, 0), Occupancy::Occupied);
         g.set(Cell::new(2, 1), Occupancy::Unknown);
-        let p = CostParams { mode: CostMode::Uniform, ..CostParams::default() };
+        let p = CostParams { mode: Some(CostMode::Uniform), ..CostParams::default() };
         let l = build(&g, &p, true).unwrap();
         assert_eq!(l.costmap().levels(), &[FREE, LETHAL, FREE, FREE, FREE, LETHAL]);
         let l = build(&g, &p, false).unwrap();

@@ -6,7 +6,7 @@ use std::fmt;
 use std::str::FromStr;
 
 /// Which cost layer the planner uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum CostMode {
     /// Octile step costs only (straight 1, diagonal sqrt(2)); Moving AI checks use it.
@@ -48,12 +48,13 @@ impl FromStr for CostMode {
 }
 
 /// Parameters of the cost layers. Costs are in cell lengths (a straight step costs 1).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct CostParams {
-    /// Which layer; default `band` (`plan` and `scen` use `uniform` on Moving AI maps, whose
-    /// benchmark lengths are uniform-cost; a navigation mission uses `band` on every map).
-    pub mode: CostMode,
+    /// Which layer: `uniform`, `band` or `inflation`. Default: derived, `band` (except that `plan`
+    /// and `scen` use `uniform` on Moving AI maps, whose benchmark lengths are uniform-cost; a
+    /// navigation mission uses `band` on every map).
+    pub mode: Option<CostMode>,
     /// Band mode: lower end of the preferred clearance band, m (inclusive); default 0.4.
     pub band_min_m: f64,
     /// Band mode: upper end of the preferred clearance band, m (exclusive); default 0.8. With
@@ -66,8 +67,9 @@ pub struct CostParams {
     /// metres whatever the cell size: in metres the penalty per cell scales with the cell length,
     /// and the same metric path costs the same.
     pub band_penalty_cells: f64,
-    /// Band mode: cells with clearance below this, m, are lethal; default `None` (the paper's rule:
-    /// every free cell can be entered, off-band ones cost the penalty).
+    /// Band mode: cells with clearance below this, m, are lethal. Default: derived; unset for a
+    /// plan (the paper's rule: every free cell can be entered, off-band ones cost the penalty),
+    /// the robot radius plus `mission.safety_margin_m` in a navigation mission.
     pub band_lethal_radius_m: Option<f64>,
     /// Inflation mode: robot radius, m; cells with clearance below it are lethal; default 0.25
     /// (the Pioneer 3-DX's).
@@ -83,7 +85,7 @@ pub struct CostParams {
 impl Default for CostParams {
     fn default() -> Self {
         Self {
-            mode: CostMode::Band,
+            mode: None,
             band_min_m: 0.4,
             band_max_m: 0.8,
             band_penalty_cells: 1.0,
@@ -97,6 +99,11 @@ impl Default for CostParams {
 }
 
 impl CostParams {
+    /// The mode in force: the one set, else `band`.
+    pub fn mode(&self) -> CostMode {
+        self.mode.unwrap_or(CostMode::Band)
+    }
+
     /// Checks every value is finite and in range.
     ///
     /// # Errors

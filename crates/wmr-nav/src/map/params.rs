@@ -4,7 +4,7 @@ use super::MapError;
 use serde::{Deserialize, Serialize};
 
 /// Settings for loading a map.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct MapParams {
     /// Whether unknown cells (ROS maps: between the thresholds) count as blocked for planning.

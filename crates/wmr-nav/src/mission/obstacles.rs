@@ -4,7 +4,7 @@ use crate::map::{Cell, Occupancy, OccupancyGrid};
 use serde::{Deserialize, Serialize};
 
 /// A shape in world coordinates, m.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Shape {
     /// Axis-aligned rectangle from `(x0, y0)` to `(x1, y1)`, m.

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 /// The six parameters K = [k1..k6] of (6): k1, k2 in s, k3 in s*m/rad^2, k4, k6 dimensionless,
 /// k5 in s/m. k1, k2, k4, k6 must be positive.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct DynParams {
     /// [k1, k2, k3, k4, k5, k6].
     pub k: [f64; 6],
@@ -93,7 +93,7 @@ impl DynParams {
 }
 
 /// Physical quantities from which (7)-(12) compute K (the paper's Table 1). SI units.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PhysicalParams {
     /// Motor armature resistance R_a, ohm. Default 0.71.

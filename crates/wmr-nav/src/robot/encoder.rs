@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// position unit (the resolution of the odometry the firmware reports) and `DiffConvFactor`
 /// 0.0056 (angular velocity = DiffConvFactor/2 x wheel speed difference in mm/s, i.e. an
 /// effective track of 2/0.0056 mm = 0.357 m); wheel radius 97.5 mm (195 mm tyres).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct EncoderParams {
     /// Wheel travel per encoder count, m. Default 0.000485.

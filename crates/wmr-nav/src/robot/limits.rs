@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 /// Defaults follow the Pioneer 3-DX as configured by ARIA's `p3dx.p` (max translational velocity
 /// 1.2 m/s is the hardware limit; ARIA's default software limits are lower), kept conservative for
 /// indoor work.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct Limits {
     /// Maximum linear speed |v|, m/s. Default 0.75.

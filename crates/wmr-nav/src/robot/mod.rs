@@ -36,7 +36,7 @@ pub enum RobotError {
 }
 
 /// The robot, as configured in the `[robot]` table.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct RobotParams {
     /// Preset of the dynamics K (`pioneer2008` or `pioneer2018`): the true plant in the nominal

@@ -25,7 +25,9 @@ use crate::sim::rng::splitmix64;
 use crate::traj::wrap_angle;
 
 /// Which sensor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum SensorKind {
     /// A scanning laser range finder: thin beams over a field of view.
@@ -36,7 +38,7 @@ pub enum SensorKind {
 }
 
 /// Parameters of the range sensor. Fields left unset take the kind's default.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct SensorParams {
     /// `"laser"` or `"sonar-ring"`. Default `"laser"`.

@@ -14,7 +14,7 @@ use crate::traj::wrap_angle;
 use serde::{Deserialize, Serialize};
 
 /// Encoder noise.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct OdometryNoise {
     /// Standard deviation of the zero-mean noise on each count reading, counts. Default 0.

@@ -30,7 +30,7 @@ use crate::robot::DynParams;
 use serde::{Deserialize, Serialize};
 
 /// A named scenario.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum Scenario {
     /// The nominal case.
@@ -92,7 +92,7 @@ impl std::str::FromStr for Scenario {
 }
 
 /// Additive disturbances on the right-hand side of (6): [on dv/dt in m/s^2, on dw/dt in rad/s^2].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct Disturbance {
     /// Constant part. Default [0, 0].
@@ -158,7 +158,7 @@ impl Disturbance {
 }
 
 /// Magnitudes of every scenario (the `[scenario]` table). See the module docs for the defaults.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct ScenarioParams {
     /// Preset of the true plant under `mismatch` and `all`. Default `pioneer2018`.

@@ -23,7 +23,7 @@ use crate::traj::{wrap_angle, RefState, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Simulation settings (the `[sim]` table).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimParams {
     /// RK4 step of the plant, s. Must divide `dt_control`. Default 0.001.

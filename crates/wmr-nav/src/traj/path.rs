@@ -29,7 +29,9 @@ use crate::map::OccupancyGrid;
 use crate::robot::Limits;
 
 /// How a path becomes a trajectory.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum PathMethod {
     /// The paper's: straight segments between cell centres at a constant speed (Fig. 5).
@@ -40,7 +42,7 @@ pub enum PathMethod {
 }
 
 /// Parameters of the path-to-trajectory conversion.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PathToTrajectoryParams {
     /// Conversion method, `"paper"` or `"smooth"`. Default `"smooth"`.
@@ -56,8 +58,10 @@ pub struct PathToTrajectoryParams {
     /// Shortcut the cell path by line of sight (smooth method). Default true.
     pub shortcut: bool,
     /// Extra clearance a shortcut keeps beyond the robot radius, m, leaving room for the corner
-    /// rounding to cut inwards. Default 0.05.
-    pub shortcut_margin_m: f64,
+    /// rounding to cut inwards. Default: derived, 0.05 ([`DEFAULT_SHORTCUT_MARGIN_M`]); in a
+    /// navigation mission with band costs at least `cost.band_min_m - robot_radius_m`, so that
+    /// shortcuts keep the clearance the band keeps.
+    pub shortcut_margin_m: Option<f64>,
     /// Largest distance from a corner at which its rounding may begin, m (smooth method; larger is
     /// smoother and faster, and cuts the corner more). Default 1.0.
     pub corner_tangent_max_m: f64,
@@ -78,7 +82,7 @@ impl Default for PathToTrajectoryParams {
             sample_dt_s: 0.02,
             robot_radius_m: 0.25,
             shortcut: true,
-            shortcut_margin_m: 0.05,
+            shortcut_margin_m: None,
             corner_tangent_max_m: 1.0,
             lateral_accel_max_mps2: 0.5,
             limit_fraction: 0.9,
@@ -87,7 +91,15 @@ impl Default for PathToTrajectoryParams {
     }
 }
 
+/// The shortcut margin when none is set, m.
+pub const DEFAULT_SHORTCUT_MARGIN_M: f64 = 0.05;
+
 impl PathToTrajectoryParams {
+    /// The shortcut margin in force, m: the one set, else [`DEFAULT_SHORTCUT_MARGIN_M`].
+    pub fn shortcut_margin(&self) -> f64 {
+        self.shortcut_margin_m.unwrap_or(DEFAULT_SHORTCUT_MARGIN_M)
+    }
+
     /// Checks every parameter.
     ///
     /// # Errors
@@ -109,7 +121,7 @@ impl PathToTrajectoryParams {
             }
         }
         for (name, v) in
-            [("robot_radius_m", self.robot_radius_m), ("shortcut_margin_m", self.shortcut_margin_m)]
+            [("robot_radius_m", self.robot_radius_m), ("shortcut_margin_m", self.shortcut_margin())]
         {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(PathError::InvalidParam { name, reason: "must be finite and >= 0" });

@@ -99,7 +99,7 @@ pub(crate) fn samples(
             lat: params.lateral_accel_max_mps2,
         },
         c_round: params.robot_radius_m + half,
-        c_short: params.robot_radius_m + params.shortcut_margin_m + half,
+        c_short: params.robot_radius_m + params.shortcut_margin() + half,
     };
     let phases = if start.v > REST_SPEED {
         plan_moving(&ctx, start, path)

@@ -3,10 +3,10 @@
 //! collisions, replans, distance, time and planning cost per map and controller.
 
 use crate::common::GlobalArgs;
-use crate::config::ConfigFile;
-use std::path::PathBuf;
+use crate::mission_spec::MissionSpec;
 use std::process::ExitCode;
 use std::time::Instant;
+use wmr_nav::config::Config;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::mission::Mission;
 
@@ -42,18 +42,14 @@ fn maps() -> Vec<(String, crate::common::MapArgs)> {
 ///
 /// # Errors
 /// A map that does not load or has no two far-apart free places.
-pub fn missions(g: &GlobalArgs, cfg: &ConfigFile) -> anyhow::Result<Vec<(String, Mission, f64)>> {
+pub fn missions(config: &Config) -> anyhow::Result<Vec<(String, Mission, f64)>> {
     let mut out = Vec::new();
     for (spec, map_args) in maps() {
-        let demo_args = crate::cmd::demo::Args {
-            out: PathBuf::new(),
-            map: (spec != wmr_nav::map::floor::FLOOR_SPEC).then(|| spec.clone()),
-            start: None,
-            goal: None,
-            map_args,
-        };
+        let mut config = config.clone();
+        map_args.merge_into(&mut config.map);
         let t0 = Instant::now();
-        let mission = crate::cmd::demo::example2_mission(g, &demo_args, cfg)?;
+        let ms = MissionSpec { map: &spec, example2: true, ..MissionSpec::default() };
+        let mission = crate::mission_spec::build(&ms, &config)?;
         let setup_ms = t0.elapsed().as_secs_f64() * 1e3;
         let name = std::path::Path::new(&spec)
             .file_name()
@@ -65,7 +61,7 @@ pub fn missions(g: &GlobalArgs, cfg: &ConfigFile) -> anyhow::Result<Vec<(String,
 
 /// Runs the benchmark.
 pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
-    let cfg = ConfigFile::load(g.config.as_deref())?;
+    let config = crate::common::load_config(g)?;
     let mut rows = Vec::new();
     let mut all_ok = true;
     if !g.json {
@@ -82,7 +78,7 @@ pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
             "plan ms"
         );
     }
-    for (name, mission, setup_ms) in missions(g, &cfg)? {
+    for (name, mission, setup_ms) in missions(&config)? {
         for kind in ControllerKind::ALL {
             let mut m = mission.clone();
             m.params.controller = kind;

@@ -163,8 +163,7 @@ fn sweep(g: &GlobalArgs, cfg: &TrackConfig) -> anyhow::Result<Vec<SweepPoint>> {
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
     let quiet = GlobalArgs { json: false, config: g.config.clone(), seed: g.seed };
-    let file = crate::config::ConfigFile::load(g.config.as_deref())?;
-    let missions = crate::cmd::bench::navigation::missions(&quiet, &file)?;
+    let missions = crate::cmd::bench::navigation::missions(&crate::common::load_config(&quiet)?)?;
     let mut order: Vec<usize> =
         (0..points.len()).filter(|&i| points[i].converges() && points[i].well_sampled).collect();
     order.sort_by(|&a, &b| points[a].worst().total_cmp(&points[b].worst()));

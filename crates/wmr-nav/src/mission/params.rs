@@ -1,0 +1,199 @@
+//! The mission's tables: [`MissionParams`] (`[mission]`) and [`LocalizationParams`]
+//! (`[localization]`).
+
+use super::obstacles::Shape;
+use super::MissionError;
+use crate::control::ControllerKind;
+use crate::sim::Scenario;
+use serde::{Deserialize, Serialize};
+
+/// Settings of the mission (the `[mission]` table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct MissionParams {
+    /// Distance from the goal at which it counts as reached, m. Default 0.2.
+    pub goal_tolerance_m: f64,
+    /// Speed below which the robot counts as having stopped at the goal, m/s. Default 0.02.
+    pub goal_speed_mps: f64,
+    /// Give up after this long, s; default 0 = automatic (`auto_time_factor` times the first
+    /// trajectory's duration, plus `auto_time_extra_s`).
+    pub max_time_s: f64,
+    /// Automatic time limit: factor on the first trajectory's duration. Default 4.
+    pub auto_time_factor: f64,
+    /// Automatic time limit: time added to the scaled duration, s. Default 120.
+    pub auto_time_extra_s: f64,
+    /// Once the trajectory has ended away from the goal, how long the robot may still settle
+    /// before the mission ends, s. Default 10.
+    pub settle_time_s: f64,
+    /// Safety stop when the estimated position is further than this from the reference, m.
+    /// Default 0.75.
+    pub max_tracking_error_m: f64,
+    /// Safety stop when the robot's disc, moved ahead along its heading by its speed times this
+    /// look-ahead, would overlap an obstacle of the world, s. Default 0.3.
+    pub collision_lookahead_s: f64,
+    /// After a stop the mission ends once the robot is at rest (speed below this, m/s, and turn
+    /// rate below this, rad/s). Default 0.01.
+    pub rest_speed: f64,
+    /// After a stop the mission ends at the latest this long after it, s. Default 15.
+    pub stop_timeout_s: f64,
+    /// Clearance kept beyond the robot radius when planning with the band layer (whose cells
+    /// closer than radius + margin to an obstacle become lethal), m. Default 0.1.
+    pub safety_margin_m: f64,
+    /// A route that continues the old one is kept unless a newly sensed obstacle lies within the
+    /// robot radius plus half a cell diagonal plus this margin of the rest of the trajectory, m.
+    /// Default 0.05.
+    pub replan_reach_margin_m: f64,
+    /// Let sensed free cells clear obstacles of the map (and so open shorter ways). Default true.
+    pub clear_free_cells: bool,
+    /// Obstacles the map does not show, added to the world (`[[mission.obstacles]]`, with
+    /// `shape = "rect"` and x0, y0, x1, y1, or `shape = "circle"` and x, y, r; metres).
+    pub obstacles: Vec<Shape>,
+    /// Dynamic controller: `kinematic`, `inverse-dynamics` or `tsk`. Default `tsk`.
+    pub controller: ControllerKind,
+    /// Scenario of the plant (parameter mismatch, payload, disturbances, noise). Default
+    /// `nominal`.
+    pub scenario: Scenario,
+}
+
+impl Default for MissionParams {
+    fn default() -> Self {
+        Self {
+            goal_tolerance_m: 0.2,
+            goal_speed_mps: 0.02,
+            max_time_s: 0.0,
+            auto_time_factor: 4.0,
+            auto_time_extra_s: 120.0,
+            settle_time_s: 10.0,
+            max_tracking_error_m: 0.75,
+            collision_lookahead_s: 0.3,
+            rest_speed: 0.01,
+            stop_timeout_s: 15.0,
+            safety_margin_m: 0.1,
+            replan_reach_margin_m: 0.05,
+            clear_free_cells: true,
+            obstacles: Vec::new(),
+            controller: ControllerKind::Tsk,
+            scenario: Scenario::Nominal,
+        }
+    }
+}
+
+impl MissionParams {
+    /// Checks every value.
+    ///
+    /// # Errors
+    /// [`MissionError::Invalid`] naming the first bad key and the rule it broke.
+    pub fn validate(&self) -> Result<(), MissionError> {
+        for s in &self.obstacles {
+            s.validate().map_err(MissionError::Invalid)?;
+        }
+        for (name, v) in [
+            ("mission.goal_tolerance_m", self.goal_tolerance_m),
+            ("mission.max_tracking_error_m", self.max_tracking_error_m),
+            ("mission.auto_time_factor", self.auto_time_factor),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(MissionError::Invalid(format!(
+                    "{name} must be finite and positive, got {v}"
+                )));
+            }
+        }
+        for (name, v) in [
+            ("mission.goal_speed_mps", self.goal_speed_mps),
+            ("mission.max_time_s", self.max_time_s),
+            ("mission.auto_time_extra_s", self.auto_time_extra_s),
+            ("mission.settle_time_s", self.settle_time_s),
+            ("mission.collision_lookahead_s", self.collision_lookahead_s),
+            ("mission.rest_speed", self.rest_speed),
+            ("mission.stop_timeout_s", self.stop_timeout_s),
+            ("mission.safety_margin_m", self.safety_margin_m),
+            ("mission.replan_reach_margin_m", self.replan_reach_margin_m),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(MissionError::Invalid(format!(
+                    "{name} must be finite and >= 0, got {v}"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Odometry drift and its correction at known points, as in Example 2 (the `[localization]` table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct LocalizationParams {
+    /// Relative error of the right wheel's radius as the odometry assumes it (tyre wear; see
+    /// `robot::encoder` for the sign). Default 0.0001. A difference between the two wheels turns
+    /// into a heading drift of v * (difference) / track: 0.02 % at 0.3 m/s is 0.01 deg/s, and the
+    /// lateral error grows with the square of the time: about 0.1 m after a minute, 1 m after
+    /// three, which is why the position is corrected at known points.
+    pub right_radius_error: f64,
+    /// Relative error of the left wheel's radius. Default -0.0001.
+    pub left_radius_error: f64,
+    /// Relative error of the track width (scales every estimated turn). Default 0.002.
+    pub track_error: f64,
+    /// Known points where the position is corrected, m (the paper used four). Default: derived,
+    /// the map's own (the built-in floor's four corners and the two junctions of its cross
+    /// hallway), none on other maps.
+    pub known_points: Option<Vec<[f64; 2]>>,
+    /// Where no known points are given, correct the position every this many metres travelled
+    /// instead (a stand-in for markers spread through the building); 0 disables it. Default 10.
+    pub auto_spacing_m: f64,
+    /// The correction happens when the robot comes within this distance of a known point (as a
+    /// marker seen there would allow), m. Default 1.5.
+    pub correction_radius_m: f64,
+    /// A known point can correct the position again once the robot has been further than this
+    /// many correction radii from it. Default 2.
+    pub rearm_factor: f64,
+}
+
+impl Default for LocalizationParams {
+    fn default() -> Self {
+        Self {
+            right_radius_error: 0.0001,
+            left_radius_error: -0.0001,
+            track_error: 0.002,
+            known_points: None,
+            auto_spacing_m: 10.0,
+            correction_radius_m: 1.5,
+            rearm_factor: 2.0,
+        }
+    }
+}
+
+impl LocalizationParams {
+    /// Checks every value.
+    ///
+    /// # Errors
+    /// [`MissionError::Invalid`] naming the first bad key and the rule it broke.
+    pub fn validate(&self) -> Result<(), MissionError> {
+        let r = self.correction_radius_m;
+        if !(r.is_finite() && r > 0.0) {
+            return Err(MissionError::Invalid(format!(
+                "localization.correction_radius_m must be finite and positive, got {r}"
+            )));
+        }
+        if !(self.rearm_factor.is_finite() && self.rearm_factor >= 1.0) {
+            return Err(MissionError::Invalid(format!(
+                "localization.rearm_factor must be finite and >= 1, got {}",
+                self.rearm_factor
+            )));
+        }
+        if !(self.auto_spacing_m.is_finite() && self.auto_spacing_m >= 0.0) {
+            return Err(MissionError::Invalid(format!(
+                "localization.auto_spacing_m must be finite and >= 0, got {}",
+                self.auto_spacing_m
+            )));
+        }
+        for kp in self.known_points.iter().flatten() {
+            if !(kp[0].is_finite() && kp[1].is_finite()) {
+                return Err(MissionError::Invalid(format!(
+                    "localization.known_points: ({}, {}) must have finite coordinates",
+                    kp[0], kp[1]
+                )));
+            }
+        }
+        Ok(())
+    }
+}
