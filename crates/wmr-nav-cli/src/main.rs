@@ -16,7 +16,7 @@ static ALLOC: alloc_count::CountingAlloc = alloc_count::CountingAlloc;
 /// Indoor navigation for wheeled mobile robots: improved D* Lite planning, trajectory generation
 /// and adaptive TSK fuzzy tracking control (Li et al. 2016).
 #[derive(Debug, Parser)]
-#[command(name = "wmr-nav", version, about, long_about = None)]
+#[command(name = "wmr-nav", version, long_about = None)]
 pub struct Cli {
     #[command(flatten)]
     global: common::GlobalArgs,

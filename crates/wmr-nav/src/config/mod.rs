@@ -114,7 +114,11 @@ impl Config {
     /// [`ConfigError::Parse`]: not TOML, an unknown table or key, a value of the wrong type. Values
     /// are not range-checked here: see [`Config::validate`].
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
-        toml::from_str(text).map_err(|e| ConfigError::Parse(parse_message(&e)))
+        let syntax = toml::from_str::<toml::Table>(text);
+        if let Err(e) = syntax {
+            return Err(ConfigError::Parse(format!("not valid TOML: {}", located(text, &e))));
+        }
+        toml::from_str(text).map_err(|e| ConfigError::Parse(located(text, &e)))
     }
 
     /// Reads and parses a TOML file, then validates it.
@@ -182,9 +186,16 @@ impl Config {
     }
 }
 
-/// toml's message without its source excerpt, on one line.
-fn parse_message(e: &toml::de::Error) -> String {
-    format!("not a valid configuration: {}", e.message().trim().replace('\n', " "))
+/// toml's message on one line, after the line it points to (without toml's source excerpt).
+fn located(text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().trim().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            format!("line {line}: {msg}")
+        }
+        None => msg,
+    }
 }
 
 #[cfg(test)]
@@ -196,8 +207,9 @@ mod tests {
         let e = Config::from_toml_str("[nonsense]\n").unwrap_err().to_string();
         assert!(e.contains("nonsense"), "{e}");
         let e = Config::from_toml_str("[robot]\nb = 1\n").unwrap_err().to_string();
-        assert!(e.contains("unknown field") && e.contains('b'), "{e}");
-        assert!(Config::from_toml_str("not toml = = ").is_err());
+        assert!(e.starts_with("line 2: unknown field `b`"), "{e}");
+        let e = Config::from_toml_str("not toml = = ").unwrap_err().to_string();
+        assert!(e.starts_with("not valid TOML: line 1"), "{e}");
         assert!(Config::from_toml_str("[robot]\nradius_m = \"big\"\n").is_err());
     }
 
