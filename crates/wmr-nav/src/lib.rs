@@ -15,6 +15,7 @@
 //! | [`sim`] | the closed-loop simulator, odometry, scenarios | Sect. 5 |
 //! | [`sense`] | the range sensor that discovers obstacles | Sect. 4, Step 3 |
 //! | [`metrics`] | tracking-error metrics | Sect. 5 |
+//! | [`rng`] | the seeded random generator (bottom layer) | |
 #![deny(missing_docs)]
 
 pub mod control;
@@ -23,6 +24,7 @@ pub mod map;
 pub mod metrics;
 pub mod mission;
 pub mod plan;
+pub mod rng;
 pub mod robot;
 pub mod sense;
 pub mod sim;

@@ -5,7 +5,7 @@
 use wmr_nav::cost::band::OFF_BAND;
 use wmr_nav::cost::{build, CostError, CostMode, CostParams, FREE, LETHAL};
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
-use wmr_nav::sim::Rng;
+use wmr_nav::rng::Rng;
 
 fn random_grid(rng: &mut Rng, w: usize, h: usize, res: f64, density: u64) -> OccupancyGrid {
     let cells = (0..w * h)

@@ -383,7 +383,7 @@ fn resolution_override_and_resampling_through_load() {
 fn corrupted_files_never_panic() {
     // Seeded random truncations and byte flips of a valid YAML, PGM (binary and ASCII) and PNG:
     // every load returns (an error or a grid), none panics.
-    let mut rng = wmr_nav::sim::Rng::new(0x9e37_79b9_7f4a_7c15);
+    let mut rng = wmr_nav::rng::Rng::new(0x9e37_79b9_7f4a_7c15);
     let mut next = move || rng.next_u64();
     let d = scratch("fuzz");
     let pgm5 = pgm(&[&[0, 205, 254, 17], &[255, 3, 100, 90]]);

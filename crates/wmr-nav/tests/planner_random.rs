@@ -6,7 +6,7 @@
 
 use wmr_nav::cost::{CostMap, LETHAL, MOVES};
 use wmr_nav::plan::{astar, DStarLite};
-use wmr_nav::sim::Rng;
+use wmr_nav::rng::Rng;
 
 fn table() -> [f64; 256] {
     let mut t = CostMap::default_table();

@@ -3,8 +3,8 @@
 use approx::assert_relative_eq;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, SQRT_2};
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
+use wmr_nav::rng::Rng;
 use wmr_nav::sense::{cast_ray, RayEnd};
-use wmr_nav::sim::Rng;
 
 /// A free `n x n` grid of 0.5 m cells at origin (-1, 2).
 fn grid(n: usize) -> OccupancyGrid {

@@ -199,7 +199,7 @@ mod tests {
     }
 
     fn m1_never_increases_with(g: KinematicGains) {
-        let mut rng = crate::sim::Rng::new(0x1234_5678);
+        let mut rng = crate::rng::Rng::new(0x1234_5678);
         let mut rnd = || rng.uniform();
         for _ in 0..2000 {
             let e = [rnd() - 0.5, rnd() - 0.5, (rnd() - 0.5) * 6.0];

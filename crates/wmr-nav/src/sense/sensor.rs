@@ -21,7 +21,7 @@ use thiserror::Error;
 
 use super::raycast::{cast_ray, RayEnd};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
-use crate::sim::rng::splitmix64;
+use crate::rng::splitmix64;
 use crate::traj::wrap_angle;
 
 /// Which sensor.

@@ -4,17 +4,14 @@
 //! - [`odometry`]: the wheel-encoder odometry the controllers see.
 //! - [`scenario`]: named scenarios (mismatch, payload, disturbance, noise, offset, all).
 //! - [`log`]: per-sample records with named columns, CSV output.
-//! - [`rng`]: a seeded splitmix64 generator with Gaussian draws.
 
 pub mod log;
 pub mod odometry;
-pub mod rng;
 pub mod scenario;
 pub mod simulator;
 
 pub use log::{Log, SampleRecord};
 pub use odometry::{Odometry, OdometryNoise, OdometryReading};
-pub use rng::Rng;
 pub use scenario::{Disturbance, ParamChange, Scenario, ScenarioParams, ScenarioSetup};
 pub use simulator::{run, Environment, SimParams, Simulator, TrackConfig};
 

@@ -11,13 +11,13 @@
 
 use super::log::{Log, SampleRecord};
 use super::odometry::Odometry;
-use super::rng::Rng;
 use super::scenario::{Disturbance, ParamChange, Scenario, ScenarioParams};
 use super::SimError;
 use crate::control::{
     build_controller, posture_error, ControlInput, ControllerKind, ControllerParams,
     DynamicController, KinematicGains,
 };
+use crate::rng::Rng;
 use crate::robot::{Plant, PlantState, RobotParams};
 use crate::traj::{wrap_angle, RefState, Trajectory};
 use serde::{Deserialize, Serialize};

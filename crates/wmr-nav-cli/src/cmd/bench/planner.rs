@@ -32,7 +32,7 @@ use wmr_nav::cost::{CostMap, CostParams, FREE, LETHAL, SQRT2};
 use wmr_nav::map::movingai::{self, Scenario};
 use wmr_nav::map::MapParams;
 use wmr_nav::plan::{astar, AStarResult, DStarLite};
-use wmr_nav::sim::Rng;
+use wmr_nav::rng::Rng;
 
 /// Options of `wmr-nav bench planner`.
 #[derive(Debug, clap::Args)]

@@ -1,5 +1,7 @@
-//! A tiny seeded pseudo-random generator: splitmix64, with Box-Muller normals. Deterministic
-//! across platforms for a given seed.
+//! The seeded pseudo-random generator of the library: splitmix64 with Box-Muller normals, for the
+//! odometry and disturbance noise, tests and benchmarks; [`splitmix64`] also hashes the sensor's
+//! range noise. Deterministic across platforms for a given seed. Imports nothing from the rest of
+//! the crate.
 
 const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
 
