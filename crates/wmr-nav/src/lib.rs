@@ -15,11 +15,13 @@
 //! | [`sim`] | the closed-loop simulator, odometry, scenarios | Sect. 5 |
 //! | [`sense`] | the range sensor that discovers obstacles | Sect. 4, Step 3 |
 //! | [`metrics`] | tracking-error metrics | Sect. 5 |
+//! | [`geom`] | angles, poses, planar geometry (bottom layer) | |
 //! | [`rng`] | the seeded random generator (bottom layer) | |
 #![deny(missing_docs)]
 
 pub mod control;
 pub mod cost;
+pub mod geom;
 pub mod map;
 pub mod metrics;
 pub mod mission;

@@ -3,12 +3,13 @@
 //! brute-force distances to every occupied cell, an A* path from the `pathfinding` crate).
 
 use std::f64::consts::PI;
+use wmr_nav::geom::wrap_angle;
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
 use wmr_nav::robot::Limits;
 use wmr_nav::traj::path::{
     from_path, from_path_with_initial_state, PathToTrajectoryParams, StartState,
 };
-use wmr_nav::traj::{wrap_angle, RefState, SampledTrajectory, Trajectory};
+use wmr_nav::traj::{RefState, SampledTrajectory, Trajectory};
 
 const RES: f64 = 0.1;
 const RADIUS: f64 = 0.25;

@@ -5,7 +5,8 @@
 //! Li et al. 2016, eqs. (3)-(5), (23)-(27); Kanayama et al. (1990).
 
 use super::ControlError;
-use crate::traj::{wrap_angle, RefState};
+use crate::geom::wrap_angle;
+use crate::traj::RefState;
 use serde::{Deserialize, Serialize};
 
 /// Gains of the kinematic law (5), shared by every dynamic controller.

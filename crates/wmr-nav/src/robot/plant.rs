@@ -5,6 +5,7 @@
 //! Eqs. (1) and (6).
 
 use super::DynParams;
+use crate::geom::wrap_angle;
 
 /// The plant's state. `theta` is not wrapped (it is the integral of the angular velocity, which
 /// the wheel-encoder model needs); use [`PlantState::pose`] for the wrapped pose.
@@ -32,7 +33,7 @@ impl PlantState {
 
     /// The pose [x, y, theta] with theta wrapped to (-pi, pi].
     pub fn pose(&self) -> [f64; 3] {
-        [self.x, self.y, crate::traj::wrap_angle(self.theta)]
+        [self.x, self.y, wrap_angle(self.theta)]
     }
 
     /// Every component finite.

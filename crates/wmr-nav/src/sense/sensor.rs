@@ -20,9 +20,9 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::raycast::{cast_ray, RayEnd};
+use crate::geom::wrap_angle;
 use crate::map::{Cell, Occupancy, OccupancyGrid};
 use crate::rng::splitmix64;
-use crate::traj::wrap_angle;
 
 /// Which sensor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

@@ -86,7 +86,7 @@ impl SampleRecord {
         [
             self.ref_pose[0] - self.pose[0],
             self.ref_pose[1] - self.pose[1],
-            crate::traj::wrap_angle(self.ref_pose[2] - self.pose[2]),
+            crate::geom::wrap_angle(self.ref_pose[2] - self.pose[2]),
         ]
     }
 

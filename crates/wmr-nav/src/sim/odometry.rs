@@ -8,9 +8,9 @@
 //! track errors) and integrated along an arc. Read noise does not accumulate in the travel: it
 //! perturbs each reading, so the difference of two readings carries it once.
 
+use crate::geom::wrap_angle;
 use crate::rng::Rng;
 use crate::robot::{EncoderParams, PlantState};
-use crate::traj::wrap_angle;
 use serde::{Deserialize, Serialize};
 
 /// Encoder noise.

@@ -17,9 +17,10 @@ use crate::control::{
     build_controller, posture_error, ControlInput, ControllerKind, ControllerParams,
     DynamicController, KinematicGains,
 };
+use crate::geom::wrap_angle;
 use crate::rng::Rng;
 use crate::robot::{Plant, PlantState, RobotParams};
-use crate::traj::{wrap_angle, RefState, Trajectory};
+use crate::traj::{RefState, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Simulation settings (the `[sim]` table).

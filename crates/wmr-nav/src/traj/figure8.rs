@@ -35,7 +35,8 @@
 //! # References
 //! Eqs. (35)-(36), Example 1.
 
-use super::{wrap_angle, RefState, Trajectory};
+use super::{RefState, Trajectory};
+use crate::geom::wrap_angle;
 use std::f64::consts::{PI, TAU};
 
 /// The eight: `eights` whole eights of two circles of radius `radius`, each circle taking

@@ -50,33 +50,3 @@ pub trait Trajectory {
     /// Duration, s.
     fn duration(&self) -> f64;
 }
-
-/// Wraps an angle to (-pi, pi].
-#[inline]
-pub fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    if a > -PI && a <= PI {
-        return a;
-    }
-    let r = (a + PI).rem_euclid(TAU) - PI;
-    if r <= -PI {
-        r + TAU
-    } else {
-        r
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::wrap_angle;
-    use std::f64::consts::PI;
-
-    #[test]
-    fn wraps_into_half_open_interval() {
-        assert_eq!(wrap_angle(PI), PI);
-        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
-        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
-        assert!((wrap_angle(0.5 + 4.0 * PI) - 0.5).abs() < 1e-12);
-        assert!((wrap_angle(-0.5 - 4.0 * PI) + 0.5).abs() < 1e-12);
-    }
-}

@@ -30,7 +30,8 @@ use super::profile::{
     caps_and_accels, discretize, forward_backward, interval_caps_and_accels, node_caps, Motion,
     ProfileLimits, Rotation,
 };
-use super::{wrap_angle, RefState};
+use super::RefState;
+use crate::geom::{distance as dist, wrap_angle};
 use crate::map::OccupancyGrid;
 use crate::robot::Limits;
 
@@ -223,7 +224,7 @@ fn simplify(pts: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let mut out: Vec<[f64; 2]> = Vec::with_capacity(pts.len());
     for &p in pts {
         if let Some(l) = out.last() {
-            if (p[0] - l[0]).hypot(p[1] - l[1]) < 1e-9 {
+            if dist(*l, p) < 1e-9 {
                 continue;
             }
         }
@@ -290,10 +291,6 @@ fn shortcut(ctx: &Ctx, raw: &[[f64; 2]]) -> Vec<[f64; 2]> {
 
 fn heading_of(a: [f64; 2], b: [f64; 2]) -> f64 {
     (b[1] - a[1]).atan2(b[0] - a[0])
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (b[0] - a[0]).hypot(b[1] - a[1])
 }
 
 /// How each interior vertex of `q` is passed (entry `i` for vertex `i + 1`).

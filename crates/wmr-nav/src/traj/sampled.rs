@@ -1,7 +1,8 @@
 //! A trajectory given by samples `t, x, y, theta, v, omega`, interpolated linearly between them
 //! (heading along the shorter arc).
 
-use super::{wrap_angle, RefState, Trajectory};
+use super::{RefState, Trajectory};
+use crate::geom::wrap_angle;
 
 /// A sampled trajectory. Times strictly increase; all values finite.
 #[derive(Debug, Clone, PartialEq, Default)]
