@@ -102,7 +102,7 @@ const SOURCES: &[&str] = &[
     include_str!("../../../wmr-nav/src/sim/simulator.rs"),
     include_str!("../../../wmr-nav/src/sim/scenario.rs"),
     include_str!("../../../wmr-nav/src/sim/odometry.rs"),
-    include_str!("../../../wmr-nav/src/traj/path.rs"),
+    include_str!("../../../wmr-nav/src/traj/path/mod.rs"),
     include_str!("../../../wmr-nav/src/sense/sensor.rs"),
     include_str!("../../../wmr-nav/src/mission/runner.rs"),
 ];

@@ -8,11 +8,6 @@
 pub mod csv;
 pub mod figure8;
 pub mod path;
-mod path_clearance;
-mod path_geometry;
-mod path_paper;
-mod path_smooth;
-mod profile;
 pub mod sampled;
 
 pub use csv::{load_csv, parse_csv, TrajError};

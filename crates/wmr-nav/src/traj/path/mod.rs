@@ -18,8 +18,20 @@
 //!   start heading requires it, and a smooth lead-in from a moving start (see
 //!   [`from_path_with_initial_state`]).
 //!
+//! This module owns what both methods share: the parameters, the start state, the errors, the
+//! entry points and the sample times. The methods live in private submodules that import from
+//! here and never from each other: `paper` (the paper's method), `smooth` (the smooth method),
+//! and the smooth method's parts `clearance` (disc-against-grid checks), `geometry` (lines, arcs,
+//! clothoid corners) and `profile` (velocity profiles, turns in place).
+//!
 //! # References
 //! Li et al. 2016, Sect. 4 and Fig. 5 (path to trajectory at a desired speed).
+
+mod clearance;
+mod geometry;
+mod paper;
+mod profile;
+mod smooth;
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -248,8 +260,8 @@ pub fn from_path_with_initial_state(
     limits.validate().map_err(PathError::InvalidLimits)?;
     params.validate()?;
     let samples = match params.method {
-        PathMethod::Paper => super::path_paper::samples(path, limits, params)?,
-        PathMethod::Smooth => super::path_smooth::samples(path, grid, start, limits, params)?,
+        PathMethod::Paper => paper::samples(path, limits, params)?,
+        PathMethod::Smooth => smooth::samples(path, grid, start, limits, params)?,
     };
     // Samples are finite with increasing times by construction; `new` only fails otherwise.
     SampledTrajectory::new(samples).ok_or(PathError::InvalidParam {

@@ -12,7 +12,7 @@
 //! pass lowers it from the end speed: the result is the fastest profile under the caps with
 //! constant acceleration between nodes, so `v` is continuous and piecewise `sqrt`-shaped in `s`.
 
-use super::path_geometry::{advance, Piece};
+use super::geometry::{advance, Piece};
 
 /// A node of the discretized path: arc length, pose, curvature and the curvature rate on the
 /// interval to the next node.

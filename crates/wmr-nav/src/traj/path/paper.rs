@@ -9,9 +9,9 @@
 //! # References
 //! Li et al. 2016, Sect. 4, Fig. 5.
 
-use super::path::{sample_times, PathError, PathToTrajectoryParams};
-use super::RefState;
+use super::{sample_times, PathError, PathToTrajectoryParams};
 use crate::robot::Limits;
+use crate::traj::RefState;
 
 /// The paper method's samples for a non-empty, finite path.
 pub(crate) fn samples(

@@ -23,17 +23,17 @@
 //! Checks are made at points spaced [`Clearance::step`] apart with half a step of margin, so the
 //! reference position keeps `robot_radius_m` from every blocked cell wherever the raw path did.
 
-use super::path::{sample_times, PathError, PathToTrajectoryParams, StartState};
-use super::path_clearance::Clearance;
-use super::path_geometry::{clothoid_corner, Piece};
+use super::clearance::Clearance;
+use super::geometry::{clothoid_corner, Piece};
 use super::profile::{
     caps_and_accels, discretize, forward_backward, interval_caps_and_accels, node_caps, Motion,
     ProfileLimits, Rotation,
 };
-use super::RefState;
+use super::{sample_times, PathError, PathToTrajectoryParams, StartState};
 use crate::geom::{distance as dist, wrap_angle};
 use crate::map::OccupancyGrid;
 use crate::robot::Limits;
+use crate::traj::RefState;
 
 /// Corners sharper than this (rad) stop and turn in place.
 const MAX_ROUNDED_DEFLECTION: f64 = 170.0 * std::f64::consts::PI / 180.0;
