@@ -17,15 +17,19 @@
 //! | [`sense`] | the range sensor that discovers obstacles | Sect. 4, Step 3 |
 //! | [`mission`] | the navigation mission: built from a config and a map, stepped, with events | Example 2, Figs. 12-13 |
 //! | [`metrics`] | tracking-error metrics | Sect. 5 |
+//! | [`geom`] | angles, poses, planar geometry (bottom layer) | |
+//! | [`rng`] | the seeded random generator (bottom layer) | |
 #![deny(missing_docs)]
 
 pub mod config;
 pub mod control;
 pub mod cost;
+pub mod geom;
 pub mod map;
 pub mod metrics;
 pub mod mission;
 pub mod plan;
+pub mod rng;
 pub mod robot;
 pub mod sense;
 pub mod sim;

@@ -5,7 +5,8 @@
 //! Li et al. 2016, eqs. (3)-(5), (23)-(27); Kanayama et al. (1990).
 
 use super::ControlError;
-use crate::traj::{wrap_angle, RefState};
+use crate::geom::wrap_angle;
+use crate::traj::RefState;
 use serde::{Deserialize, Serialize};
 
 /// Gains of the kinematic law (5), shared by every dynamic controller.
@@ -199,7 +200,7 @@ mod tests {
     }
 
     fn m1_never_increases_with(g: KinematicGains) {
-        let mut rng = crate::sim::Rng::new(0x1234_5678);
+        let mut rng = crate::rng::Rng::new(0x1234_5678);
         let mut rnd = || rng.uniform();
         for _ in 0..2000 {
             let e = [rnd() - 0.5, rnd() - 0.5, (rnd() - 0.5) * 6.0];
