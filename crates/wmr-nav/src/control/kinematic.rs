@@ -9,15 +9,9 @@ use crate::geom::wrap_angle;
 use crate::traj::RefState;
 use serde::{Deserialize, Serialize};
 
-/// Gains of the kinematic law (5), shared by every dynamic controller.
-///
-/// The defaults (5, 24, 12) are the best of the kinematic-only sweep of `wmr-nav bench tracking`
-/// on the fast eight (lowest worst-case RMS position error over the nominal, mismatch and payload
-/// plants) among the sets that converge from the offset start, keep a1 T <= 0.5 at the 100 ms
-/// controller period, and complete every mission of `bench navigation` with each of the three
-/// controllers (the set is shared by all three). Kanayama's (10, 64, 16) track the
-/// paper's slow eight well but are unstable on the fast one with this plant and a 100 ms sample:
-/// a1 = 10 1/s is too fast a loop for the 0.26 s velocity lag of (6) plus the zero-order hold.
+/// Gains of the kinematic law (5), shared by every dynamic controller. The defaults (5, 24, 12)
+/// are the best set of the gain sweep of `wmr-nav bench tracking`; `docs/tuning.md` in the
+/// repository says how they were chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct KinematicGains {
@@ -25,9 +19,7 @@ pub struct KinematicGains {
     pub a1: f64,
     /// a2, gain on the lateral error e2 (multiplied by v_r), 1/m^2. Default 24.
     pub a2: f64,
-    /// a3, gain on sin(e3) (multiplied by v_r), 1/m. Default 12: the best set of the kinematic-only
-    /// sweep of `wmr-nav bench tracking`, which also requires convergence from an offset start and
-    /// a successful navigation mission (Example 2) with the same gains.
+    /// a3, gain on sin(e3) (multiplied by v_r), 1/m. Default 12.
     pub a3: f64,
     /// Floor on the speed that multiplies a2 and a3, m/s. Law (5) corrects e2 and e3 only through
     /// v_r, so a reference at rest (v_r = 0) would leave a heading or lateral error uncorrected;

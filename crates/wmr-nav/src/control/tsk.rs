@@ -76,10 +76,8 @@ pub struct TskParams {
     pub lambda: Mat2,
     /// Q of Lemma 1, symmetric positive definite (dimensionless; scales Gamma). Default identity.
     pub q: Mat2,
-    /// eta1, adaptation gain of A-hat (21), 1/(m/s)^2 per s in the units of V. Default 50: the
-    /// eights track as well with 50 as with 200 (figure8/nominal 0.42 mm either way), while with
-    /// 200 the angular estimates can swing into a heading oscillation at the navigation mission's
-    /// sharp turns at 0.3 m/s (`wmr-nav bench navigation` fails on one of its maps).
+    /// eta1, adaptation gain of A-hat (21), 1/(m/s)^2 per s in the units of V. Default 50 (see
+    /// `docs/tuning.md` in the repository).
     pub eta1: f64,
     /// eta2, adaptation gain of B-hat (22). Default 50.
     pub eta2: f64,
