@@ -2,6 +2,31 @@
 
 use std::path::PathBuf;
 
+/// `println!` that returns a failed write as an error (`?`) instead of panicking, so that a
+/// closed stdout ends the run quietly ([`is_broken_pipe`]).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
+/// `print!` as [`outln!`] is `println!`.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
+/// True if the error is a write to a closed pipe (the reader of stdout went away).
+pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 /// Flags every command takes.
 #[derive(Debug, Clone, clap::Args)]
 pub struct GlobalArgs {

@@ -2,8 +2,9 @@
 //! libraries, maps errors to exit codes (0 success, 1 ran but did not succeed, 2 bad input).
 
 mod alloc_count;
-mod cmd;
+#[macro_use]
 mod common;
+mod cmd;
 mod figures;
 mod mission_spec;
 
@@ -43,21 +44,6 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    // `wmr-nav ... | head` closes stdout early: end quietly, as other command-line tools do,
-    // instead of reporting the failed print as a crash.
-    let default_hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let msg = info
-            .payload()
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| info.payload().downcast_ref::<&str>().copied())
-            .unwrap_or("");
-        if msg.starts_with("failed printing to stdout") {
-            std::process::exit(0);
-        }
-        default_hook(info);
-    }));
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -91,6 +77,8 @@ fn main() -> ExitCode {
     let json = cli.global.json;
     match run(cli) {
         Ok(code) => code,
+        // `wmr-nav ... | head` closes stdout early: end quietly, as other command-line tools do.
+        Err(e) if common::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             let msg = common::one_line(&e);
             if json {

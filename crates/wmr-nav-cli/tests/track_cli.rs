@@ -173,3 +173,33 @@ fn the_seed_changes_noisy_runs_only() {
     assert_ne!(rms("1", "noise"), rms("2", "noise"));
     assert_eq!(rms("1", "nominal"), rms("2", "nominal"));
 }
+
+/// A reader that goes away (`wmr-nav config --schema | head -c 1`) ends the run quietly: exit 0,
+/// nothing on stderr.
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_wmr-nav"))
+        .args(["config", "--schema"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("binary runs");
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
+    assert!(stderr(&o).is_empty(), "stderr: {}", stderr(&o));
+}
+
+/// `wmr-nav config --schema` prints a JSON Schema with a description for every table.
+#[test]
+fn config_schema_describes_every_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = wmr(dir.path(), &["config", "--schema"]);
+    assert_eq!(o.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let tables = v["properties"].as_object().unwrap();
+    for t in ["map", "cost", "robot", "kinematic", "tsk", "sim", "trajectory", "mission"] {
+        assert!(tables[t]["description"].is_string(), "[{t}] has no description");
+    }
+    assert_eq!(v["additionalProperties"], false);
+}

@@ -18,9 +18,9 @@ pub struct Args {
 /// Runs the command.
 pub fn run(_g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     if a.schema {
-        println!("{}", serde_json::to_string_pretty(&Config::schema())?);
+        outln!("{}", serde_json::to_string_pretty(&Config::schema())?);
     } else {
-        print!("{}", Config::annotated_defaults());
+        out!("{}", Config::annotated_defaults());
     }
     Ok(ExitCode::SUCCESS)
 }

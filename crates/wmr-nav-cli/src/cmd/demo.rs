@@ -105,11 +105,11 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
 
     if g.json {
-        println!("{}", serde_json::to_string(&summary)?);
+        outln!("{}", serde_json::to_string(&summary)?);
     } else {
-        print_summary(&ex1, &ex2);
-        println!("\nreport: {}", out.join("report.html").display());
-        println!("done in {:.1} s", t0.elapsed().as_secs_f64());
+        print_summary(&ex1, &ex2)?;
+        outln!("\nreport: {}", out.join("report.html").display());
+        outln!("done in {:.1} s", t0.elapsed().as_secs_f64());
     }
     let ok = ex2.results.iter().any(|(k, r)| *k == ControllerKind::Tsk && r.reached_goal);
     Ok(if ok { ExitCode::SUCCESS } else { ExitCode::from(1) })
@@ -435,11 +435,15 @@ fn summary(ex1: &Example1, ex2: &Example2) -> DemoSummary {
     }
 }
 
-fn print_summary(ex1: &Example1, ex2: &Example2) {
-    println!("Example 1: RMS position error, mm");
-    println!(
+fn print_summary(ex1: &Example1, ex2: &Example2) -> anyhow::Result<()> {
+    outln!("Example 1: RMS position error, mm");
+    outln!(
         "{:<14} {:<9} {:>22} {:>22} {:>22}",
-        "trajectory", "scenario", "kinematic", "inverse-dynamics", "tsk"
+        "trajectory",
+        "scenario",
+        "kinematic",
+        "inverse-dynamics",
+        "tsk"
     );
     for t in TRAJECTORIES {
         for s in SCENARIOS {
@@ -450,7 +454,7 @@ fn print_summary(ex1: &Example1, ex2: &Example2) {
                     .map(|r| format!("{:.3}", r.4.rms_position_error_m * 1e3))
                     .unwrap_or_default()
             };
-            println!(
+            outln!(
                 "{:<14} {:<9} {:>22} {:>22} {:>22}",
                 t,
                 s.name(),
@@ -460,13 +464,19 @@ fn print_summary(ex1: &Example1, ex2: &Example2) {
             );
         }
     }
-    println!("\nExample 2 on {}:", ex2.name);
-    println!(
+    outln!("\nExample 2 on {}:", ex2.name);
+    outln!(
         "{:<17} {:>7} {:>10} {:>8} {:>10} {:>8} {:>12}  reason",
-        "controller", "reached", "collisions", "replans", "distance", "time", "RMS error"
+        "controller",
+        "reached",
+        "collisions",
+        "replans",
+        "distance",
+        "time",
+        "RMS error"
     );
     for (k, r) in &ex2.results {
-        println!(
+        outln!(
             "{:<17} {:>7} {:>10} {:>8} {:>8.1} m {:>6.0} s {:>10.3} m  {}",
             k.name(),
             if r.reached_goal { "yes" } else { "no" },
@@ -478,4 +488,5 @@ fn print_summary(ex1: &Example1, ex2: &Example2) {
             r.reason
         );
     }
+    Ok(())
 }

@@ -79,9 +79,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         crate::figures::mission_outputs(dir, &m, &r, &summary)?;
     }
     if g.json {
-        println!("{}", serde_json::to_string(&summary)?);
+        outln!("{}", serde_json::to_string(&summary)?);
     } else {
-        println!(
+        outln!(
             "{}: {} | {:.1} m in {:.1} s | replans {} | collisions {} | RMS tracking error {:.3} m",
             if r.reached_goal { "reached the goal" } else { "did not reach the goal" },
             r.reason,

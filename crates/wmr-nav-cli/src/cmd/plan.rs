@@ -124,9 +124,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         "map": { "width": grid.width(), "height": grid.height(), "resolution": grid.resolution(), "origin": grid.origin() },
     });
     if g.json {
-        println!("{out}");
+        outln!("{out}");
     } else if found {
-        println!(
+        outln!(
             "path found: {} cells, cost {:.4} cell lengths, {:.2} m, {} expansions, {:.2} ms",
             cells.len(),
             cost,
@@ -135,7 +135,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             planning_ms
         );
     } else {
-        println!("no path from {} to {} ({} expansions)", a.start, a.goal, expansions);
+        outln!("no path from {} to {} ({} expansions)", a.start, a.goal, expansions);
     }
     Ok(if found { ExitCode::SUCCESS } else { ExitCode::from(1) })
 }

@@ -189,9 +189,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
             "expansions": expansions,
             "total_ms": total_ms,
         });
-        println!("{out}");
+        outln!("{out}");
     } else {
-        println!(
+        outln!(
             "{}: {} scenarios, {} matched, {} mismatched ({:.1} ms, {} expansions)",
             a.scen.display(),
             scens.len(),
@@ -202,13 +202,19 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         );
         for (s, r) in mismatched.iter().take(20) {
             let found = r.found.map_or("no path".to_string(), |c| format!("{c:.8}"));
-            println!(
+            outln!(
                 "  line {}: ({}, {}) -> ({}, {}): expected {}, found {}",
-                s.line, s.start.0, s.start.1, s.goal.0, s.goal.1, s.optimal, found
+                s.line,
+                s.start.0,
+                s.start.1,
+                s.goal.0,
+                s.goal.1,
+                s.optimal,
+                found
             );
         }
         if mismatched.len() > 20 {
-            println!("  ... and {} more", mismatched.len() - 20);
+            outln!("  ... and {} more", mismatched.len() - 20);
         }
     }
     Ok(if mismatched.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(1) })

@@ -91,33 +91,40 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         }
     }
     if g.json {
-        println!("{}", serde_json::to_string(&summary)?);
+        outln!("{}", serde_json::to_string(&summary)?);
     } else {
-        println!(
+        outln!(
             "{} / {} / {}: {} samples, {:.1} s",
-            log.trajectory, log.scenario, log.controller, m.samples, m.duration_s
+            log.trajectory,
+            log.scenario,
+            log.controller,
+            m.samples,
+            m.duration_s
         );
-        println!("  position error  RMS {:.3} mm, max {:.3} mm, final {:.3} mm (after transients: RMS {:.3} mm)",
+        outln!("  position error  RMS {:.3} mm, max {:.3} mm, final {:.3} mm (after transients: RMS {:.3} mm)",
             m.rms_position_error_m * 1e3, m.max_position_error_m * 1e3, m.final_position_error_m * 1e3,
             m.rms_position_error_feasible_m * 1e3);
-        println!("  heading error   RMS {:.4} rad", m.rms_heading_error_rad);
-        println!(
+        outln!("  heading error   RMS {:.4} rad", m.rms_heading_error_rad);
+        outln!(
             "  velocity error  RMS {:.4} m/s, {:.4} rad/s",
-            m.rms_linear_velocity_error_mps, m.rms_angular_velocity_error_radps
+            m.rms_linear_velocity_error_mps,
+            m.rms_angular_velocity_error_radps
         );
-        println!(
+        outln!(
             "  IAE {:.4} m s, ISE {:.3e} m^2 s, ITAE {:.3} m s^2",
-            m.iae_position, m.ise_position, m.itae_position
+            m.iae_position,
+            m.ise_position,
+            m.itae_position
         );
-        println!(
+        outln!(
             "  vs odometry     RMS {:.3} mm (odometry's own error RMS {:.3} mm)",
             m.rms_estimate_error_m * 1e3,
             m.rms_odometry_error_m * 1e3
         );
-        println!("  effort {:.4} m^2/s, {:.4} rad^2/s; chattering {:.3} m/s, {:.3} rad/s; saturated samples {}",
+        outln!("  effort {:.4} m^2/s, {:.4} rad^2/s; chattering {:.3} m/s, {:.3} rad/s; saturated samples {}",
             m.control_effort_v, m.control_effort_omega, m.chattering_v, m.chattering_omega, m.saturation_count);
         if let Some(dir) = &a.out {
-            println!("  wrote {}/log.csv and summary.json", dir.display());
+            outln!("  wrote {}/log.csv and summary.json", dir.display());
         }
     }
     Ok(ExitCode::SUCCESS)
