@@ -100,7 +100,7 @@ fn col(log: &Log, name: &str) -> Vec<f64> {
 pub fn paths_figure(title: &str, runs: &[(&str, &Log)]) -> XyPlot {
     let mut p = XyPlot::new(title);
     if let Some((_, log)) = runs.first() {
-        let r: Vec<[f64; 2]> = log.records.iter().map(|r| [r.ref_pose[0], r.ref_pose[1]]).collect();
+        let r: Vec<[f64; 2]> = log.records.iter().map(|r| r.ref_pose.position()).collect();
         p = p.with_series(
             Series::from_points("reference", &r).style(LineStyle::dashed(palette::BLACK)),
         );
@@ -109,7 +109,7 @@ pub fn paths_figure(title: &str, runs: &[(&str, &Log)]) -> XyPlot {
         }
     }
     for (i, (name, log)) in runs.iter().enumerate() {
-        let a: Vec<[f64; 2]> = log.records.iter().map(|r| [r.pose[0], r.pose[1]]).collect();
+        let a: Vec<[f64; 2]> = log.records.iter().map(|r| r.pose.position()).collect();
         p = p
             .with_series(Series::from_points(*name, &a).style(LineStyle::solid(palette::color(i))));
     }
@@ -216,7 +216,7 @@ pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> anyhow::Resul
         };
         plot = plot.with_path(MapPath::new(label, p.points.clone(), style));
     }
-    let actual: Vec<[f64; 2]> = r.log.records.iter().map(|x| [x.pose[0], x.pose[1]]).collect();
+    let actual: Vec<[f64; 2]> = r.log.records.iter().map(|x| x.pose.position()).collect();
     plot = plot
         .with_path(MapPath::new(
             "actual trajectory",

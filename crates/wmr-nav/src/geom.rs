@@ -86,15 +86,10 @@ impl Pose {
     }
 }
 
+/// `[x, y, theta]` as a pose.
 impl From<[f64; 3]> for Pose {
     fn from(p: [f64; 3]) -> Self {
         Self::new(p[0], p[1], p[2])
-    }
-}
-
-impl From<Pose> for [f64; 3] {
-    fn from(p: Pose) -> Self {
-        p.to_array()
     }
 }
 
@@ -116,7 +111,7 @@ mod tests {
     fn pose_conversions_and_distance() {
         let p = Pose::from([1.0, -2.0, 0.5]);
         assert_eq!(p, Pose::at([1.0, -2.0], 0.5));
-        assert_eq!(<[f64; 3]>::from(p), [1.0, -2.0, 0.5]);
+        assert_eq!(p.to_array(), [1.0, -2.0, 0.5]);
         assert!(p.is_finite() && !Pose::new(f64::NAN, 0.0, 0.0).is_finite());
         assert_eq!(distance([0.0, 0.0], [3.0, 4.0]), 5.0);
         assert_eq!(distance([3.0, 4.0], [0.0, 0.0]), 5.0);

@@ -10,6 +10,7 @@
 //! [`Metrics::rms_position_error_feasible_m`] therefore also gives the RMS over the samples more
 //! than [`SETTLE_S`] after any such infeasible step of the reference.
 
+use crate::geom::distance;
 use crate::sim::Log;
 use serde::{Deserialize, Serialize};
 
@@ -107,7 +108,7 @@ impl Metrics {
             sw += ew * ew;
             let ee = r.estimate_position_error();
             se += ee * ee;
-            let eo = (r.est_pose[0] - r.pose[0]).hypot(r.est_pose[1] - r.pose[1]);
+            let eo = distance(r.pose.position(), r.est_pose.position());
             so += eo * eo;
             m.control_effort_v += r.v_d[0] * r.v_d[0] * dt;
             m.control_effort_omega += r.v_d[1] * r.v_d[1] * dt;
@@ -134,6 +135,7 @@ impl Metrics {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::Pose;
     use crate::sim::SampleRecord;
     use approx::assert_relative_eq;
 
@@ -142,9 +144,9 @@ mod tests {
         // Errors 0.3 and 0.4 m (3-4-5 triangles), heading error 0.1 then -0.1.
         let mk = |t: f64, dx: f64, dy: f64, th: f64, vd: f64| SampleRecord {
             t,
-            ref_pose: [1.0, 1.0, 0.0],
-            pose: [1.0 - dx, 1.0 - dy, th],
-            est_pose: [1.0, 1.0, 0.0],
+            ref_pose: Pose::new(1.0, 1.0, 0.0),
+            pose: Pose::new(1.0 - dx, 1.0 - dy, th),
+            est_pose: Pose::new(1.0, 1.0, 0.0),
             ref_vel: [0.5, 0.0],
             vel: [0.4, 0.1],
             v_d: [vd, 0.0],
@@ -184,7 +186,7 @@ mod tests {
                     let e = if t <= 5.0 { 1.0 } else { 0.1 };
                     SampleRecord {
                         t,
-                        ref_pose: [e, 0.0, 0.0],
+                        ref_pose: Pose::new(e, 0.0, 0.0),
                         ref_vel: [speed(t), 0.0],
                         ..Default::default()
                     }

@@ -3,6 +3,7 @@
 //! `cargo test --release -p wmr-nav --test sense_perf -- --ignored --nocapture`.
 
 use std::time::Instant;
+use wmr_nav::geom::Pose;
 use wmr_nav::map::{Occupancy, OccupancyGrid};
 use wmr_nav::sense::{RangeSensor, SensorKind, SensorParams};
 
@@ -24,7 +25,7 @@ fn scans_on_a_1000_by_1000_map() {
         let t = Instant::now();
         let mut cells = 0;
         for k in 0..n {
-            let pose = [10.0 + 0.1 * k as f64, 25.0, 0.01 * k as f64];
+            let pose = Pose::new(10.0 + 0.1 * k as f64, 25.0, 0.01 * k as f64);
             let scan = s.scan(&g, pose);
             let obs = s.observed_cells(&g, pose);
             cells += obs.free.len() + obs.occupied.len() + scan.beams.len();

@@ -2,6 +2,7 @@
 
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
+use wmr_nav::geom::Pose;
 use wmr_nav::map::{Occupancy, OccupancyGrid};
 use wmr_nav::sense::{RangeSensor, RayEnd, SenseError, SensorKind, SensorParams};
 
@@ -31,7 +32,7 @@ fn sonar() -> RangeSensor {
     RangeSensor::new(SensorParams { kind: SensorKind::SonarRing, ..Default::default() }).unwrap()
 }
 
-const POSE: [f64; 3] = [10.05, 10.05, 0.0];
+const POSE: Pose = Pose::new(10.05, 10.05, 0.0);
 
 #[test]
 fn laser_does_not_see_behind_itself_the_sonar_ring_does() {
@@ -52,14 +53,14 @@ fn laser_does_not_see_behind_itself_the_sonar_ring_does() {
 #[test]
 fn field_of_view_edges_are_respected() {
     // Pose heading +y: the laser covers bearings -120..120, i.e. world angles -30..210 degrees.
-    let pose = [10.05, 10.05, PI / 2.0];
+    let pose = Pose::new(10.05, 10.05, PI / 2.0);
     let mut g = open();
     // Directly below (world -90 degrees): unseen. At world -20 degrees (bearing -110): seen.
     rect(&mut g, 9.9, 10.2, 7.0, 7.3, Occupancy::Occupied);
     let obs = laser().observed_cells(&g, pose);
     assert!(obs.occupied.is_empty());
     let a = -20f64.to_radians();
-    let p = [pose[0] + 3.0 * a.cos(), pose[1] + 3.0 * a.sin()];
+    let p = [pose.x + 3.0 * a.cos(), pose.y + 3.0 * a.sin()];
     rect(&mut g, p[0] - 0.12, p[0] + 0.12, p[1] - 0.12, p[1] + 0.12, Occupancy::Occupied);
     let obs = laser().observed_cells(&g, pose);
     assert!(!obs.occupied.is_empty(), "missed the block at bearing -110 degrees");
@@ -86,14 +87,14 @@ fn range_is_respected() {
     let reach = 5.0 + RES * 2f64.sqrt();
     for c in &obs.free {
         let p = g.cell_to_world(*c);
-        assert!((p[0] - POSE[0]).hypot(p[1] - POSE[1]) <= reach);
+        assert!((p[0] - POSE.x).hypot(p[1] - POSE.y) <= reach);
     }
     // A longer range sees it.
     let long = RangeSensor::new(SensorParams { range_m: 6.0, ..Default::default() }).unwrap();
     let ahead = long.scan(&g, POSE).beams[90];
     assert!(ahead.bearing.abs() < 1e-12);
     assert!(matches!(ahead.end, RayEnd::Hit(_)));
-    assert_relative_eq!(ahead.range, 15.5 - POSE[0], epsilon = 1e-9);
+    assert_relative_eq!(ahead.range, 15.5 - POSE.x, epsilon = 1e-9);
 }
 
 #[test]

@@ -2,6 +2,7 @@
 //! give the same log bit for bit.
 
 use wmr_nav::control::ControllerKind;
+use wmr_nav::geom::{distance, Pose};
 use wmr_nav::sim::{run, Log, Scenario, Simulator, TrackConfig};
 use wmr_nav::traj::{Figure8, Trajectory};
 
@@ -31,8 +32,7 @@ fn every_state_is_finite_at_every_step() {
         for sc in Scenario::ALL {
             let r0 = tr.sample(0.0);
             let mut sim =
-                Simulator::for_scenario(&cfg, kind, sc, [r0.x, r0.y, r0.theta], tr.duration())
-                    .unwrap();
+                Simulator::for_scenario(&cfg, kind, sc, r0.pose(), tr.duration()).unwrap();
             while sim.time() <= tr.duration() {
                 let r = tr.sample(sim.time());
                 let rec = sim.step_sample(&r);
@@ -69,7 +69,7 @@ fn odometry_correction_and_truth_are_separate() {
         &cfg,
         ControllerKind::Tsk,
         Scenario::Nominal,
-        [0.0; 3],
+        Pose::default(),
         tr.duration(),
     )
     .unwrap();
@@ -79,9 +79,9 @@ fn odometry_correction_and_truth_are_separate() {
     }
     let (t, e) = (sim.true_pose(), sim.estimate());
     assert!(
-        (t[0] - e[0]).hypot(t[1] - e[1]) > 0.01,
+        distance(t.position(), e.position()) > 0.01,
         "a 2% radius error should show: {t:?} vs {e:?}"
     );
     sim.odometry_mut().correct(t);
-    assert_eq!(sim.estimate(), [t[0], t[1], t[2]]);
+    assert_eq!(sim.estimate(), t);
 }

@@ -3,7 +3,7 @@
 //! brute-force distances to every occupied cell, an A* path from the `pathfinding` crate).
 
 use std::f64::consts::PI;
-use wmr_nav::geom::wrap_angle;
+use wmr_nav::geom::{wrap_angle, Pose};
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
 use wmr_nav::robot::Limits;
 use wmr_nav::traj::path::{
@@ -247,7 +247,7 @@ fn starts_exactly_at_a_moving_state_and_stays_within_limits() {
     let g = l_corridor();
     let path = astar_path(&g, START, GOAL);
     for (heading, v, w) in [(0.3, 0.25, 0.2), (-0.2, 0.1, -0.3), (0.0, 0.27, 0.0)] {
-        let start = StartState { pose: [START[0], START[1], heading], v, omega: w };
+        let start = StartState { pose: Pose::at(START, heading), v, omega: w };
         let tr = from_path_with_initial_state(&path, &g, &start, &lim(), &params()).unwrap();
         let s = tr.samples();
         let f = s[0];
@@ -267,7 +267,7 @@ fn moving_away_from_the_path_brakes_turns_and_comes_back() {
     let g = l_corridor();
     let path = astar_path(&g, [2.05, 1.45], GOAL);
     // Heading -x (away from the goal) at 0.2 m/s.
-    let start = StartState { pose: [2.05, 1.45, PI], v: 0.2, omega: 0.0 };
+    let start = StartState { pose: Pose::new(2.05, 1.45, PI), v: 0.2, omega: 0.0 };
     let tr = from_path_with_initial_state(&path, &g, &start, &lim(), &params()).unwrap();
     let s = tr.samples();
     assert_eq!(s[0].v, 0.2);
@@ -289,7 +289,7 @@ fn rebuilding_mid_way_continues_the_reference_without_a_jump() {
         assert!(r.v > 0.05);
         // Replan from the robot's cell.
         let rest = astar_path(&g, [r.x, r.y], GOAL);
-        let start = StartState { pose: [r.x, r.y, r.theta], v: r.v, omega: r.omega };
+        let start = StartState { pose: r.pose(), v: r.v, omega: r.omega };
         let tr2 = from_path_with_initial_state(&rest, &g, &start, &lim(), &params()).unwrap();
         let s = tr2.samples();
         assert_eq!((s[0].x, s[0].y, s[0].v), (r.x, r.y, r.v));
@@ -356,7 +356,7 @@ fn replan_while_turning_then_a_long_straight_never_brakes_beyond_the_limits() {
     path.extend((1..=216).map(|k| [1.45 + 0.1 * k as f64, 3.05]));
     let goal = path[path.len() - 1];
     let params = PathToTrajectoryParams { shortcut_margin_m: 0.15, ..params() };
-    let start = StartState { pose: [1.55, 1.07, 0.235], v: 0.224, omega: 0.555 };
+    let start = StartState { pose: Pose::new(1.55, 1.07, 0.235), v: 0.224, omega: 0.555 };
     let tr = from_path_with_initial_state(&path, &g, &start, &lim(), &params).unwrap();
     let s = tr.samples();
     assert_eq!((s[0].v, s[0].omega), (start.v, start.omega));

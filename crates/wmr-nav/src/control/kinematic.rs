@@ -5,7 +5,7 @@
 //! Li et al. 2016, eqs. (3)-(5), (23)-(27); Kanayama et al. (1990).
 
 use super::ControlError;
-use crate::geom::wrap_angle;
+use crate::geom::{wrap_angle, Pose};
 use crate::traj::RefState;
 use serde::{Deserialize, Serialize};
 
@@ -104,10 +104,10 @@ impl KinematicGains {
 /// # References
 /// Eq. (3).
 #[inline]
-pub fn posture_error(pose: [f64; 3], r: &RefState) -> [f64; 3] {
-    let (sin, cos) = pose[2].sin_cos();
-    let (dx, dy) = (r.x - pose[0], r.y - pose[1]);
-    [cos * dx + sin * dy, -sin * dx + cos * dy, wrap_angle(r.theta - pose[2])]
+pub fn posture_error(pose: Pose, r: &RefState) -> [f64; 3] {
+    let (sin, cos) = pose.theta.sin_cos();
+    let (dx, dy) = (r.x - pose.x, r.y - pose.y);
+    [cos * dx + sin * dy, -sin * dx + cos * dy, wrap_angle(r.theta - pose.theta)]
 }
 
 /// The error dynamics (4): d q_e / dt for posture error `e`, robot velocities `v` = [v, w] and
@@ -137,7 +137,7 @@ mod tests {
     #[test]
     fn posture_error_is_the_reference_in_the_robot_frame() {
         let r = RefState { x: 1.0, y: 2.0, theta: 0.5, ..Default::default() };
-        let e = posture_error([1.0, 1.0, std::f64::consts::FRAC_PI_2], &r);
+        let e = posture_error(Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2), &r);
         // The reference is 1 m along +y = straight ahead of a robot heading +y.
         assert_relative_eq!(e[0], 1.0, epsilon = 1e-12);
         assert_relative_eq!(e[1], 0.0, epsilon = 1e-12);
@@ -176,9 +176,9 @@ mod tests {
                 RefState { t, x, y, theta: th, v: vr, omega: wr, ..Default::default() }
             };
             let (t, h) = (1.3, 1e-5);
-            let e = posture_error(robot(t), &refr(t));
-            let ep = posture_error(robot(t + h), &refr(t + h));
-            let em = posture_error(robot(t - h), &refr(t - h));
+            let e = posture_error(robot(t).into(), &refr(t));
+            let ep = posture_error(robot(t + h).into(), &refr(t + h));
+            let em = posture_error(robot(t - h).into(), &refr(t - h));
             let rates = error_rates(e, [v, w], [vr, wr]);
             for i in 0..3 {
                 assert_relative_eq!(rates[i], (ep[i] - em[i]) / (2.0 * h), epsilon = 1e-7);
@@ -233,12 +233,12 @@ mod tests {
         };
         let mut q = [-0.2, 0.3, 0.8];
         let h = 1e-4;
-        let mut m_prev = lyapunov_m1(posture_error(q, &r(0.0)), g.a2);
+        let mut m_prev = lyapunov_m1(posture_error(q.into(), &r(0.0)), g.a2);
         for i in 0..100_000 {
             let t = i as f64 * h;
-            let vc = g.command(posture_error(q, &r(t)), &r(t));
+            let vc = g.command(posture_error(q.into(), &r(t)), &r(t));
             q = [q[0] + h * vc[0] * q[2].cos(), q[1] + h * vc[0] * q[2].sin(), q[2] + h * vc[1]];
-            let m = lyapunov_m1(posture_error(q, &r(t + h)), g.a2);
+            let m = lyapunov_m1(posture_error(q.into(), &r(t + h)), g.a2);
             assert!(m <= m_prev + 1e-9, "M1 rose from {m_prev} to {m} at t = {t}");
             m_prev = m;
         }

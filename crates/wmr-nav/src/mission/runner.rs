@@ -5,6 +5,7 @@ use super::collision::{clearance, disc_collides};
 use super::obstacles::Shape;
 use crate::control::ControllerKind;
 use crate::cost::{CostLayer, CostParams};
+use crate::geom::Pose;
 use crate::map::{Cell, Occupancy, OccupancyGrid};
 use crate::metrics::Metrics;
 use crate::plan::DStarLite;
@@ -240,11 +241,11 @@ struct Stop {
     reason: String,
     t: f64,
     /// The estimated pose held from the stop on.
-    hold: [f64; 3],
+    hold: Pose,
 }
 
 impl Stop {
-    fn new(reason: String, t: f64, hold: [f64; 3]) -> Self {
+    fn new(reason: String, t: f64, hold: Pose) -> Self {
         Self { reason, t, hold }
     }
 }
@@ -299,7 +300,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
         }
         _ => 0.0,
     });
-    let start_pose = [m.start[0], m.start[1], heading];
+    let start_pose = Pose::at(m.start, heading);
     let mut sim = Simulator::for_scenario(
         &track,
         m.params.controller,
@@ -366,7 +367,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
     let mut armed = vec![true; known_points.len()];
     let mut in_contact = false;
     let mut stopped: Option<Stop> = None;
-    let mut last_pos = [start_pose[0], start_pose[1]];
+    let mut last_pos = start_pose.position();
     let mut k: u64 = 0;
     let mut settle_since: Option<f64> = None;
 
@@ -404,7 +405,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
                     planner.update_cells(&levels)?;
                     let est = sim.estimate();
                     let rc = belief
-                        .world_to_cell([est[0], est[1]])
+                        .world_to_cell(est.position())
                         .map(|c| belief.index(c))
                         .filter(|&i| !layer.costmap().is_blocked(i))
                         .unwrap_or(planner.start());
@@ -452,7 +453,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
         // Reference: the active trajectory, or a hold at the current estimate once stopped.
         let reference = if let Some(stop) = &stopped {
             let p = stop.hold;
-            crate::traj::RefState { t, x: p[0], y: p[1], theta: p[2], ..Default::default() }
+            crate::traj::RefState { t, x: p.x, y: p.y, theta: p.theta, ..Default::default() }
         } else {
             active.traj.sample(t - active.t0)
         };
@@ -461,7 +462,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
         log.records.push(rec);
         k += 1;
         let truth = sim.true_pose();
-        let pos = [truth[0], truth[1]];
+        let pos = truth.position();
         result.distance_m += dist(pos, last_pos);
         last_pos = pos;
 
@@ -474,8 +475,8 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
         let v = sim.true_state().v;
         if stopped.is_none() && v > 0.0 {
             let ahead = [
-                pos[0] + truth[2].cos() * v * m.params.collision_lookahead_s,
-                pos[1] + truth[2].sin() * v * m.params.collision_lookahead_s,
+                pos[0] + truth.theta.cos() * v * m.params.collision_lookahead_s,
+                pos[1] + truth.theta.sin() * v * m.params.collision_lookahead_s,
             ];
             if !touching && clearance(&world, ahead, radius) < radius {
                 stopped = Some(Stop::new(
@@ -566,7 +567,7 @@ fn build(
     let mut pts = cell_centres(&m.map, path);
     let est = sim.estimate();
     if let Some(p0) = pts.first_mut() {
-        *p0 = [est[0], est[1]];
+        *p0 = est.position();
     }
     if pts.len() == 1 {
         pts.push(m.goal);

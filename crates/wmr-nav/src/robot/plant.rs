@@ -5,7 +5,7 @@
 //! Eqs. (1) and (6).
 
 use super::DynParams;
-use crate::geom::wrap_angle;
+use crate::geom::Pose;
 
 /// The plant's state. `theta` is not wrapped (it is the integral of the angular velocity, which
 /// the wheel-encoder model needs); use [`PlantState::pose`] for the wrapped pose.
@@ -26,14 +26,14 @@ pub struct PlantState {
 }
 
 impl PlantState {
-    /// A robot at rest at pose (x, y, theta).
-    pub fn at_rest(x: f64, y: f64, theta: f64) -> Self {
-        Self { x, y, theta, ..Default::default() }
+    /// A robot at rest at `pose`.
+    pub fn at_rest(pose: Pose) -> Self {
+        Self { x: pose.x, y: pose.y, theta: pose.theta, ..Default::default() }
     }
 
-    /// The pose [x, y, theta] with theta wrapped to (-pi, pi].
-    pub fn pose(&self) -> [f64; 3] {
-        [self.x, self.y, wrap_angle(self.theta)]
+    /// The pose with theta wrapped to (-pi, pi].
+    pub fn pose(&self) -> Pose {
+        Pose::new(self.x, self.y, self.theta).wrapped()
     }
 
     /// Every component finite.

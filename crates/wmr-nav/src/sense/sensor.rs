@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::raycast::{cast_ray, RayEnd};
-use crate::geom::wrap_angle;
+use crate::geom::{wrap_angle, Pose};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
 use crate::rng::splitmix64;
 
@@ -108,17 +108,17 @@ pub struct Beam {
 
 impl Beam {
     /// World position of the beam's end point for a scan taken at `pose`.
-    pub fn endpoint(&self, pose: [f64; 3]) -> [f64; 2] {
-        let a = pose[2] + self.bearing;
-        [pose[0] + self.range * a.cos(), pose[1] + self.range * a.sin()]
+    pub fn endpoint(&self, pose: Pose) -> [f64; 2] {
+        let a = pose.theta + self.bearing;
+        [pose.x + self.range * a.cos(), pose.y + self.range * a.sin()]
     }
 }
 
 /// A scan: the pose it was taken at and one reading per beam.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scan {
-    /// Robot pose `[x, y, theta]` (m, m, rad).
-    pub pose: [f64; 3],
+    /// Robot pose (m, m, rad).
+    pub pose: Pose,
     /// The readings, in the sensor's beam order.
     pub beams: Vec<Beam>,
 }
@@ -228,17 +228,16 @@ impl RangeSensor {
     fn cast_beam(
         &self,
         world: &OccupancyGrid,
-        pose: [f64; 3],
+        pose: Pose,
         b: usize,
         mut visit: impl FnMut(usize, Cell, f64),
     ) -> (f64, RayEnd, Vec<(f64, RayEnd)>) {
         let mut best = (f64::INFINITY, RayEnd::MaxRange);
         let mut rays = Vec::with_capacity(self.offsets.len());
         for (j, off) in self.offsets.iter().enumerate() {
-            let angle = pose[2] + self.bearings[b] + off;
-            let hit = cast_ray(world, [pose[0], pose[1]], angle, self.params.range_m, |c, t| {
-                visit(j, c, t)
-            });
+            let angle = pose.theta + self.bearings[b] + off;
+            let hit =
+                cast_ray(world, pose.position(), angle, self.params.range_m, |c, t| visit(j, c, t));
             if hit.range < best.0 {
                 best = (hit.range, hit.end);
             }
@@ -247,8 +246,8 @@ impl RangeSensor {
         (best.0, best.1, rays)
     }
 
-    /// One scan of `world` from `pose` (`[x, y, theta]`, m, m, rad).
-    pub fn scan(&self, world: &OccupancyGrid, pose: [f64; 3]) -> Scan {
+    /// One scan of `world` from `pose` (m, m, rad).
+    pub fn scan(&self, world: &OccupancyGrid, pose: Pose) -> Scan {
         let beams = (0..self.bearings.len())
             .map(|b| {
                 let (mut range, end, _) = self.cast_beam(world, pose, b, |_, _, _| {});
@@ -264,7 +263,7 @@ impl RangeSensor {
 
     /// The cells a scan from `pose` sees free (crossed before the beam's range) and occupied
     /// (where a ray stops at the beam's range), for comparing with the planner's map.
-    pub fn observed_cells(&self, world: &OccupancyGrid, pose: [f64; 3]) -> Observation {
+    pub fn observed_cells(&self, world: &OccupancyGrid, pose: Pose) -> Observation {
         let mut occupied = Vec::new();
         let mut free = Vec::new();
         let mut crossed: Vec<(Cell, f64)> = Vec::new();
@@ -290,14 +289,14 @@ impl RangeSensor {
     }
 
     /// Same as [`RangeSensor::observed_cells`].
-    pub fn observe(&self, world: &OccupancyGrid, pose: [f64; 3]) -> Observation {
+    pub fn observe(&self, world: &OccupancyGrid, pose: Pose) -> Observation {
         self.observed_cells(world, pose)
     }
 
     /// A standard normal deviate, a pure function of the seed, the pose and the beam.
-    fn gaussian(&self, pose: [f64; 3], beam: usize) -> f64 {
+    fn gaussian(&self, pose: Pose, beam: usize) -> f64 {
         let mut h = self.params.seed ^ 0x9e37_79b9_7f4a_7c15;
-        for v in pose {
+        for v in pose.to_array() {
             h = splitmix64(h ^ v.to_bits());
         }
         h = splitmix64(h ^ beam as u64);
@@ -355,10 +354,11 @@ mod tests {
     #[test]
     fn gaussian_is_standard_normal_ish_and_deterministic() {
         let s = RangeSensor::new(SensorParams { seed: 7, ..Default::default() }).unwrap();
-        let xs: Vec<f64> = (0..20_000).map(|b| s.gaussian([1.0, 2.0, 0.5], b)).collect();
+        let pose = Pose::new(1.0, 2.0, 0.5);
+        let xs: Vec<f64> = (0..20_000).map(|b| s.gaussian(pose, b)).collect();
         let mean = xs.iter().sum::<f64>() / xs.len() as f64;
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
         assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05, "mean {mean} var {var}");
-        assert_eq!(s.gaussian([1.0, 2.0, 0.5], 3), s.gaussian([1.0, 2.0, 0.5], 3));
+        assert_eq!(s.gaussian(pose, 3), s.gaussian(pose, 3));
     }
 }

@@ -1,6 +1,7 @@
 //! The record of a run: one [`SampleRecord`] per controller sample, with named columns for CSV
 //! logs and plots.
 
+use crate::geom::{distance, wrap_angle, Pose};
 use std::io::Write;
 
 /// Everything known at one controller sample (time t_k): reference, ground truth, odometry,
@@ -9,16 +10,16 @@ use std::io::Write;
 pub struct SampleRecord {
     /// Time, s.
     pub t: f64,
-    /// Reference pose [x_r, y_r, theta_r], m, m, rad.
-    pub ref_pose: [f64; 3],
+    /// Reference pose (x_r, y_r, theta_r), m, m, rad, theta wrapped.
+    pub ref_pose: Pose,
     /// Reference velocities [v_r, w_r], m/s, rad/s.
     pub ref_vel: [f64; 2],
-    /// True pose [x, y, theta] (theta wrapped).
-    pub pose: [f64; 3],
+    /// True pose (theta wrapped).
+    pub pose: Pose,
     /// True velocities [v, w].
     pub vel: [f64; 2],
-    /// Odometry pose estimate [x, y, theta].
-    pub est_pose: [f64; 3],
+    /// Odometry pose estimate (theta wrapped).
+    pub est_pose: Pose,
     /// Velocities measured by the odometry [v, w].
     pub meas_vel: [f64; 2],
     /// Posture error (3) the controller used (reference vs estimate), robot frame [e1, e2, e3].
@@ -84,20 +85,20 @@ impl SampleRecord {
     /// World-frame errors [e_x, e_y, e_theta] = reference minus truth (the paper's Fig. 9).
     pub fn world_error(&self) -> [f64; 3] {
         [
-            self.ref_pose[0] - self.pose[0],
-            self.ref_pose[1] - self.pose[1],
-            crate::geom::wrap_angle(self.ref_pose[2] - self.pose[2]),
+            self.ref_pose.x - self.pose.x,
+            self.ref_pose.y - self.pose.y,
+            wrap_angle(self.ref_pose.theta - self.pose.theta),
         ]
     }
 
     /// Position error against ground truth, m.
     pub fn position_error(&self) -> f64 {
-        (self.ref_pose[0] - self.pose[0]).hypot(self.ref_pose[1] - self.pose[1])
+        distance(self.pose.position(), self.ref_pose.position())
     }
 
     /// Position error against the odometry estimate, m.
     pub fn estimate_position_error(&self) -> f64 {
-        (self.ref_pose[0] - self.est_pose[0]).hypot(self.ref_pose[1] - self.est_pose[1])
+        distance(self.est_pose.position(), self.ref_pose.position())
     }
 
     /// The values of every column (adaptive estimates NaN when absent).
@@ -107,19 +108,19 @@ impl SampleRecord {
         let mut v = [0.0; 39];
         let head = [
             self.t,
-            self.ref_pose[0],
-            self.ref_pose[1],
-            self.ref_pose[2],
+            self.ref_pose.x,
+            self.ref_pose.y,
+            self.ref_pose.theta,
             self.ref_vel[0],
             self.ref_vel[1],
-            self.pose[0],
-            self.pose[1],
-            self.pose[2],
+            self.pose.x,
+            self.pose.y,
+            self.pose.theta,
             self.vel[0],
             self.vel[1],
-            self.est_pose[0],
-            self.est_pose[1],
-            self.est_pose[2],
+            self.est_pose.x,
+            self.est_pose.y,
+            self.est_pose.theta,
             self.meas_vel[0],
             self.meas_vel[1],
             we[0],

@@ -8,7 +8,7 @@
 //! track errors) and integrated along an arc. Read noise does not accumulate in the travel: it
 //! perturbs each reading, so the difference of two readings carries it once.
 
-use crate::geom::wrap_angle;
+use crate::geom::{wrap_angle, Pose};
 use crate::rng::Rng;
 use crate::robot::{EncoderParams, PlantState};
 use serde::{Deserialize, Serialize};
@@ -44,8 +44,8 @@ impl OdometryNoise {
 /// One odometry reading.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OdometryReading {
-    /// Estimated pose [x, y, theta], theta wrapped.
-    pub pose: [f64; 3],
+    /// Estimated pose, theta wrapped.
+    pub pose: Pose,
     /// Velocities [v, w] measured over the last interval (encoder differences / dt).
     pub velocity: [f64; 2],
 }
@@ -56,7 +56,7 @@ pub struct Odometry {
     enc: EncoderParams,
     noise: OdometryNoise,
     rng: Rng,
-    pose: [f64; 3],
+    pose: Pose,
     /// True wheel travel at the last read (right, left), m.
     last_true: [f64; 2],
     /// Travel including slip (right, left), m.
@@ -68,12 +68,12 @@ pub struct Odometry {
 
 impl Odometry {
     /// Odometry starting at `pose` (the robot's known initial pose), with its own noise stream.
-    pub fn new(enc: EncoderParams, noise: OdometryNoise, pose: [f64; 3], seed: u64) -> Self {
+    pub fn new(enc: EncoderParams, noise: OdometryNoise, pose: Pose, seed: u64) -> Self {
         Self {
             enc,
             noise,
             rng: Rng::stream(seed, 0x0d0),
-            pose: [pose[0], pose[1], wrap_angle(pose[2])],
+            pose: pose.wrapped(),
             last_true: [0.0; 2],
             slipped: [0.0; 2],
             last_counts: [0.0; 2],
@@ -81,14 +81,14 @@ impl Odometry {
         }
     }
 
-    /// The current estimate [x, y, theta].
-    pub fn pose(&self) -> [f64; 3] {
+    /// The current estimate, theta wrapped.
+    pub fn pose(&self) -> Pose {
         self.pose
     }
 
     /// Replaces the estimate by a known pose (a position fix at a known point).
-    pub fn correct(&mut self, pose: [f64; 3]) {
-        self.pose = [pose[0], pose[1], wrap_angle(pose[2])];
+    pub fn correct(&mut self, pose: Pose) {
+        self.pose = pose.wrapped();
     }
 
     fn counts(&mut self, travel: [f64; 2]) -> [f64; 2] {
@@ -139,7 +139,7 @@ impl Odometry {
         self.last_counts = counts;
         let ds = 0.5 * (d_r + d_l);
         let dth = (d_r - d_l) / (self.enc.track_m * (1.0 + self.enc.track_error));
-        let th = self.pose[2];
+        let th = self.pose.theta;
         // Exact for a constant-curvature arc.
         let (dx, dy) = if dth.abs() > 1e-9 {
             let r = ds / dth;
@@ -147,7 +147,7 @@ impl Odometry {
         } else {
             (ds * (th + 0.5 * dth).cos(), ds * (th + 0.5 * dth).sin())
         };
-        self.pose = [self.pose[0] + dx, self.pose[1] + dy, wrap_angle(th + dth)];
+        self.pose = Pose::new(self.pose.x + dx, self.pose.y + dy, wrap_angle(th + dth));
         let velocity = if dt > 0.0 { [ds / dt, dth / dt] } else { [0.0; 2] };
         OdometryReading { pose: self.pose, velocity }
     }
@@ -173,23 +173,24 @@ mod tests {
 
     #[test]
     fn ideal_encoders_follow_a_circle_exactly() {
-        let mut o = Odometry::new(EncoderParams::default(), OdometryNoise::default(), [0.0; 3], 1);
+        let mut o =
+            Odometry::new(EncoderParams::default(), OdometryNoise::default(), Pose::default(), 1);
         o.read(&circle_state(0.0), 0.1);
         for k in 1..=500 {
             let st = circle_state(k as f64 * 0.1);
             let r = o.read(&st, 0.1);
             assert_relative_eq!(r.velocity[0], 0.2, epsilon = 1e-9);
             assert_relative_eq!(r.velocity[1], 0.4, epsilon = 1e-9);
-            assert!((r.pose[0] - st.x).abs() < 1e-9 && (r.pose[1] - st.y).abs() < 1e-9);
+            assert!((r.pose.x - st.x).abs() < 1e-9 && (r.pose.y - st.y).abs() < 1e-9);
         }
     }
 
     #[test]
     fn read_noise_does_not_accumulate_but_a_radius_error_does() {
         let noise = OdometryNoise { tick_std: 5.0, slip_std: 0.0, quantize: true };
-        let mut o = Odometry::new(EncoderParams::default(), noise, [0.0; 3], 3);
+        let mut o = Odometry::new(EncoderParams::default(), noise, Pose::default(), 3);
         let enc = EncoderParams { right_radius_error: 0.01, ..Default::default() };
-        let mut biased = Odometry::new(enc, OdometryNoise::default(), [0.0; 3], 3);
+        let mut biased = Odometry::new(enc, OdometryNoise::default(), Pose::default(), 3);
         let mut st = PlantState::default();
         for k in 0..=1000 {
             st.s = 0.1 * k as f64 * 0.1;
@@ -199,9 +200,9 @@ mod tests {
         }
         let p = o.pose();
         // 5 counts of 0.485 mm on each wheel: a few mm, not growing with 10 m of travel.
-        assert!((p[0] - 10.0).abs() < 0.01 && p[1].abs() < 0.05, "{p:?}");
-        assert!(biased.pose()[1] > 0.5, "a 1% radius error curves the path: {:?}", biased.pose());
-        o.correct([1.0, 2.0, 7.0]);
-        assert_relative_eq!(o.pose()[2], 7.0 - std::f64::consts::TAU, epsilon = 1e-12);
+        assert!((p.x - 10.0).abs() < 0.01 && p.y.abs() < 0.05, "{p:?}");
+        assert!(biased.pose().y > 0.5, "a 1% radius error curves the path: {:?}", biased.pose());
+        o.correct(Pose::new(1.0, 2.0, 7.0));
+        assert_relative_eq!(o.pose().theta, 7.0 - std::f64::consts::TAU, epsilon = 1e-12);
     }
 }

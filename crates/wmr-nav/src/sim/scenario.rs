@@ -26,6 +26,7 @@
 
 use super::odometry::OdometryNoise;
 use super::SimError;
+use crate::geom::Pose;
 use crate::robot::DynParams;
 use serde::{Deserialize, Serialize};
 
@@ -220,8 +221,9 @@ pub struct ScenarioSetup {
     pub step_time: f64,
     /// Encoder noise.
     pub noise: OdometryNoise,
-    /// Initial pose offset [forward, left, heading] in the start frame.
-    pub offset: [f64; 3],
+    /// Initial pose offset in the frame of the reference's start pose: `x` forward and `y` left
+    /// (m), `theta` added to the heading (rad).
+    pub offset: Pose,
 }
 
 impl ScenarioParams {
@@ -281,7 +283,7 @@ impl Scenario {
         } else {
             OdometryNoise::default()
         };
-        let offset = if self == Self::Offset { p.offset } else { [0.0; 3] };
+        let offset = if self == Self::Offset { Pose::from(p.offset) } else { Pose::default() };
         Ok(ScenarioSetup { plant, nominal, change, disturbance, step_time, noise, offset })
     }
 }

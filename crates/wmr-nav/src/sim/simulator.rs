@@ -17,7 +17,7 @@ use crate::control::{
     build_controller, posture_error, ControlInput, ControllerKind, ControllerParams,
     DynamicController, KinematicGains,
 };
-use crate::geom::wrap_angle;
+use crate::geom::Pose;
 use crate::rng::Rng;
 use crate::robot::{Plant, PlantState, RobotParams};
 use crate::traj::{RefState, Trajectory};
@@ -169,7 +169,8 @@ impl Simulator {
     }
 
     /// A simulator for `scenario` with controller `kind`, the robot at rest at `start` (the
-    /// trajectory's initial pose; the scenario's offset is added), on a run of `duration` s.
+    /// trajectory's initial pose; the scenario's offset, given in the frame of `start`, is
+    /// added), on a run of `duration` s.
     ///
     /// # Errors
     /// Invalid configuration.
@@ -177,16 +178,20 @@ impl Simulator {
         cfg: &TrackConfig,
         kind: ControllerKind,
         scenario: Scenario,
-        start: [f64; 3],
+        start: Pose,
         duration: f64,
     ) -> Result<Self, SimError> {
         cfg.validate()?;
         let nominal = cfg.robot.dynamics()?;
         let setup = scenario.setup(&cfg.scenario, nominal, duration)?;
-        let [fwd, left, dth] = setup.offset;
-        let (s, c) = start[2].sin_cos();
-        let pose = [start[0] + c * fwd - s * left, start[1] + s * fwd + c * left, start[2] + dth];
-        let plant = Plant::new(setup.plant, PlantState::at_rest(pose[0], pose[1], pose[2]));
+        let o = setup.offset;
+        let (s, c) = start.theta.sin_cos();
+        let pose = Pose::new(
+            start.x + c * o.x - s * o.y,
+            start.y + s * o.x + c * o.y,
+            start.theta + o.theta,
+        );
+        let plant = Plant::new(setup.plant, PlantState::at_rest(pose));
         let odometry = Odometry::new(cfg.robot.encoder, setup.noise, pose, cfg.sim.seed);
         let controller = build_controller(kind, &cfg.controllers, setup.nominal, cfg.robot.limits)?;
         let env = Environment {
@@ -212,13 +217,13 @@ impl Simulator {
         &self.plant.state
     }
 
-    /// The true pose [x, y, theta], theta wrapped.
-    pub fn true_pose(&self) -> [f64; 3] {
+    /// The true pose, theta wrapped.
+    pub fn true_pose(&self) -> Pose {
         self.plant.state.pose()
     }
 
-    /// The odometry's current pose estimate.
-    pub fn estimate(&self) -> [f64; 3] {
+    /// The odometry's current pose estimate, theta wrapped.
+    pub fn estimate(&self) -> Pose {
         self.odometry.pose()
     }
 
@@ -272,7 +277,7 @@ impl Simulator {
         let st = self.plant.state;
         let record = SampleRecord {
             t,
-            ref_pose: [reference.x, reference.y, wrap_angle(reference.theta)],
+            ref_pose: reference.pose().wrapped(),
             ref_vel: [reference.v, reference.omega],
             pose: st.pose(),
             vel: [st.v, st.omega],
@@ -318,7 +323,7 @@ pub fn run(
         return Err(SimError::InvalidParameter("trajectory duration must be finite and > 0"));
     }
     let r0 = trajectory.sample(0.0);
-    let mut sim = Simulator::for_scenario(cfg, kind, scenario, [r0.x, r0.y, r0.theta], duration)?;
+    let mut sim = Simulator::for_scenario(cfg, kind, scenario, r0.pose(), duration)?;
     let n = (duration / cfg.sim.dt_control + 1e-9).floor() as usize;
     let mut records = Vec::with_capacity(n + 1);
     for _ in 0..=n {

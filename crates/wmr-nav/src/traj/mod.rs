@@ -14,6 +14,7 @@ pub use csv::{load_csv, parse_csv, TrajError};
 pub use figure8::Figure8;
 pub use sampled::SampledTrajectory;
 
+use crate::geom::Pose;
 use serde::{Deserialize, Serialize};
 
 /// The reference at one instant: pose, velocities and their rates, SI units.
@@ -35,6 +36,14 @@ pub struct RefState {
     pub dv: f64,
     /// Angular acceleration dw_r/dt, rad/s^2.
     pub domega: f64,
+}
+
+impl RefState {
+    /// The reference pose (x, y, theta).
+    #[inline]
+    pub fn pose(&self) -> Pose {
+        Pose::new(self.x, self.y, self.theta)
+    }
 }
 
 /// A time-parameterized reference trajectory on `[0, duration]`.

@@ -37,6 +37,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::SampledTrajectory;
+use crate::geom::Pose;
 use crate::map::OccupancyGrid;
 use crate::robot::Limits;
 
@@ -140,8 +141,8 @@ impl PathToTrajectoryParams {
 /// The robot's state where a trajectory starts.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StartState {
-    /// Pose `[x, y, theta]`: m, m, rad.
-    pub pose: [f64; 3],
+    /// Pose: m, m, rad.
+    pub pose: Pose,
     /// Linear speed, m/s (negative values count as 0: the smooth reference never reverses).
     pub v: f64,
     /// Angular speed, rad/s.
@@ -221,7 +222,7 @@ pub fn from_path(
     params: &PathToTrajectoryParams,
 ) -> Result<SampledTrajectory, PathError> {
     let p0 = path.first().ok_or(PathError::EmptyPath)?;
-    let start = StartState { pose: [p0[0], p0[1], start_heading], v: 0.0, omega: 0.0 };
+    let start = StartState { pose: Pose::at(*p0, start_heading), v: 0.0, omega: 0.0 };
     from_path_with_initial_state(path, grid, &start, limits, params)
 }
 
@@ -253,8 +254,7 @@ pub fn from_path_with_initial_state(
     if let Some(index) = path.iter().position(|p| !(p[0].is_finite() && p[1].is_finite())) {
         return Err(PathError::NonFinitePoint { index });
     }
-    if !(start.pose.iter().all(|v| v.is_finite()) && start.v.is_finite() && start.omega.is_finite())
-    {
+    if !(start.pose.is_finite() && start.v.is_finite() && start.omega.is_finite()) {
         return Err(PathError::NonFiniteStart);
     }
     limits.validate().map_err(PathError::InvalidLimits)?;

@@ -30,7 +30,7 @@ use super::profile::{
     ProfileLimits, Rotation,
 };
 use super::{sample_times, PathError, PathToTrajectoryParams, StartState};
-use crate::geom::{distance as dist, wrap_angle};
+use crate::geom::{distance as dist, wrap_angle, Pose};
 use crate::map::OccupancyGrid;
 use crate::robot::Limits;
 use crate::traj::RefState;
@@ -106,7 +106,7 @@ pub(crate) fn samples(
         plan_moving(&ctx, start, path)
     } else {
         let p = start.pose;
-        plan_from_rest(&ctx, [p[0], p[1]], p[2], start.omega, path)
+        plan_from_rest(&ctx, p.position(), p.theta, start.omega, path)
     };
     sample_phases(&phases, start, params.sample_dt_s)
 }
@@ -152,7 +152,7 @@ fn plan_moving(ctx: &Ctx, start: &StartState, path: &[[f64; 2]]) -> Vec<Phase> {
     let v0 = start.v;
     let k0 = start.omega / v0;
     let mut prefix = Vec::new();
-    let mut e = start.pose;
+    let mut e = start.pose.to_array();
     if k0.abs() > 1e-9 {
         // Curvature rate that uses the alpha share of the profile at v0.
         let sigma = 0.7 * ctx.lim.alpha / (v0 * v0);
@@ -200,7 +200,8 @@ fn plan_moving(ctx: &Ctx, start: &StartState, path: &[[f64; 2]]) -> Vec<Phase> {
     // Brake along the current arc, then start again from rest.
     let a = ctx.lim.a.min(if k0 != 0.0 { ctx.lim.alpha / k0.abs() } else { f64::INFINITY });
     let len = v0 * v0 / (2.0 * a);
-    let arc = Piece { x: start.pose[0], y: start.pose[1], theta: start.pose[2], len, k0, dk: 0.0 };
+    let Pose { x, y, theta } = start.pose;
+    let arc = Piece { x, y, theta, len, k0, dk: 0.0 };
     let nodes = discretize(&[arc], ctx.params.profile_ds_m);
     let caps = vec![v0; nodes.len()];
     let accels = vec![a; nodes.len() - 1];
@@ -425,7 +426,7 @@ fn sample_phases(
     let mut out = Vec::with_capacity(times.len());
     if phases.is_empty() {
         let p = start.pose;
-        out.push(RefState { x: p[0], y: p[1], theta: wrap_angle(p[2]), ..Default::default() });
+        out.push(RefState { x: p.x, y: p.y, theta: wrap_angle(p.theta), ..Default::default() });
         return Ok(out);
     }
     let mut k = 0;
