@@ -178,7 +178,7 @@ fn resampling_keeps_every_one_pixel_wall() {
         assert_eq!(coarse.origin(), fine.origin());
         for i in 0..fine.len() {
             if fine.cells()[i] == Occupancy::Occupied {
-                let c = coarse.world_to_cell(fine.cell_to_world(fine.cell_at(i))).unwrap();
+                let c = coarse.world_to_cell(fine.index_to_world(i)).unwrap();
                 assert_eq!(coarse.get(c), Occupancy::Occupied, "cell size {cell_size}");
             }
         }

@@ -11,8 +11,8 @@ fn plan(mode: CostMode) -> (Vec<usize>, wmr_nav::cost::CostLayer) {
     let map = floor();
     let band = build(&map, &CostParams::default(), true).unwrap();
     let layer = build(&map, &CostParams { mode, ..CostParams::default() }, true).unwrap();
-    let s = map.index(map.world_to_cell(FLOOR_START).unwrap());
-    let g = map.index(map.world_to_cell(FLOOR_GOAL).unwrap());
+    let s = map.world_to_index(FLOOR_START).unwrap();
+    let g = map.world_to_index(FLOOR_GOAL).unwrap();
     let mut p = DStarLite::new(layer.costmap().clone(), s, g).unwrap();
     assert!(p.compute());
     (p.path().unwrap(), band)

@@ -57,8 +57,7 @@ fn clearance(g: &OccupancyGrid, p: [f64; 2]) -> f64 {
 
 /// An 8-connected A* path (no corner cutting) over the cells whose centre keeps `RADIUS` clear.
 fn astar_path(g: &OccupancyGrid, start: [f64; 2], goal: [f64; 2]) -> Vec<[f64; 2]> {
-    let ok: Vec<bool> =
-        (0..g.len()).map(|i| clearance(g, g.cell_to_world(g.cell_at(i))) >= RADIUS).collect();
+    let ok: Vec<bool> = (0..g.len()).map(|i| clearance(g, g.index_to_world(i)) >= RADIUS).collect();
     let (w, h) = (g.width() as i64, g.height() as i64);
     let free = |c: i64, r: i64| c >= 0 && r >= 0 && c < w && r < h && ok[(r * w + c) as usize];
     let s = g.world_to_cell(start).unwrap();

@@ -1,4 +1,5 @@
-//! The occupancy grid: cells, resolution, origin and the world <-> cell transforms.
+//! The occupancy grid: cells, resolution, origin and the world <-> cell transforms (world points
+//! to cells and row-major indices, and back to cell centres).
 //!
 //! Row 0 is the *top* row (the first line of a Moving AI map, the first row of a ROS image);
 //! world y points up (ROS convention). The centre of cell (col, row) lies at
@@ -157,6 +158,18 @@ impl OccupancyGrid {
         }
         Some(Cell::new(col as u32, (self.height - 1 - up) as u32))
     }
+    /// The row-major index of the cell containing a world point (m), or `None` off the map (or
+    /// for a non-finite point): [`OccupancyGrid::world_to_cell`] then [`OccupancyGrid::index`].
+    #[inline]
+    pub fn world_to_index(&self, p: [f64; 2]) -> Option<usize> {
+        self.world_to_cell(p).map(|c| self.index(c))
+    }
+    /// World coordinates (m) of the centre of the cell at a row-major index:
+    /// [`OccupancyGrid::cell_at`] then [`OccupancyGrid::cell_to_world`].
+    #[inline]
+    pub fn index_to_world(&self, index: usize) -> [f64; 2] {
+        self.cell_to_world(self.cell_at(index))
+    }
     /// Width and height of the map, m.
     pub fn extent(&self) -> [f64; 2] {
         [self.width as f64 * self.resolution, self.height as f64 * self.resolution]
@@ -189,5 +202,18 @@ mod tests {
         assert_eq!(g.world_to_cell([f64::NAN, 2.0]), None);
         assert_eq!(g.world_to_cell([-1.0 + 4.0, 2.0]), None);
         assert_eq!(g.world_to_cell([-1.0, 2.0]), Some(Cell::new(0, 4)));
+    }
+
+    #[test]
+    fn world_index_round_trip() {
+        let g = OccupancyGrid::new(10, 5, 0.4, [-1.0, 2.0], Occupancy::Free);
+        for i in 0..g.len() {
+            let p = g.index_to_world(i);
+            assert_eq!(p, g.cell_to_world(g.cell_at(i)));
+            assert_eq!(g.world_to_index(p), Some(i));
+        }
+        assert_eq!(g.world_to_index([-1.0, 2.0]), Some(g.index(Cell::new(0, 4))));
+        assert_eq!(g.world_to_index([-1.01, 2.0]), None);
+        assert_eq!(g.world_to_index([2.0, f64::INFINITY]), None);
     }
 }

@@ -1,6 +1,6 @@
 //! Maps: the occupancy grid and its loaders (paper Sect. 4, Fig. 3, Example 2).
 //!
-//! - [`grid`]: [`OccupancyGrid`], cells, world <-> cell transforms.
+//! - [`grid`]: [`OccupancyGrid`], cells, world <-> cell and world <-> index transforms.
 //! - [`ros`]: ROS map_server YAML + PGM/PNG.
 //! - [`movingai`]: Moving AI `.map`.
 //! - [`floor`]: the built-in floor `builtin:floor` (the paper's Example 2).
