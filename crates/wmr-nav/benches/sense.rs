@@ -5,6 +5,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
+use wmr_nav::geom::Pose;
 use wmr_nav::map::{Occupancy, OccupancyGrid};
 use wmr_nav::sense::{RangeSensor, SensorKind, SensorParams};
 
@@ -24,7 +25,7 @@ fn bench(c: &mut Criterion) {
         c.bench_function(&format!("sense_{name}_scan_and_cells_1000x1000"), |b| {
             b.iter(|| {
                 k = (k + 1) % 200;
-                let pose = [10.0 + 0.1 * f64::from(k), 25.0, 0.01 * f64::from(k)];
+                let pose = Pose::new(10.0 + 0.1 * f64::from(k), 25.0, 0.01 * f64::from(k));
                 black_box(s.scan(&g, pose));
                 black_box(s.observed_cells(&g, pose))
             })

@@ -1,6 +1,7 @@
 //! What a mission step reports: [`Event`]s, and [`StopReason`], why a mission ended or stopped.
 
 use super::result::{MissionSummary, PlannedPath};
+use crate::geom::Pose;
 use serde::Serialize;
 use std::fmt;
 
@@ -48,10 +49,10 @@ pub enum Event {
         t: f64,
         /// Where the fix was taken (the known point, or the robot's position), m.
         at: [f64; 2],
-        /// The estimate before the correction [x, y, theta].
-        before: [f64; 3],
+        /// The estimate before the correction.
+        before: Pose,
         /// The estimate after it.
-        after: [f64; 3],
+        after: Pose,
     },
     /// The robot's disc started to overlap an obstacle of the world.
     Collision {

@@ -4,6 +4,7 @@
 use super::events::Event;
 use super::params::LocalizationParams;
 use super::state::MissionRun;
+use crate::geom::Pose;
 
 /// Which known points can correct the odometry, and the periodic fixes so far.
 #[derive(Debug, Clone)]
@@ -73,7 +74,7 @@ impl MissionRun {
     }
 
     /// Resets the odometry to `pose`, a fix taken at `at`.
-    fn correct(&mut self, pose: [f64; 3], at: [f64; 2], events: &mut Vec<Event>) {
+    fn correct(&mut self, pose: Pose, at: [f64; 2], events: &mut Vec<Event>) {
         let before = self.sim.estimate();
         self.sim.odometry_mut().correct(pose);
         let t = self.sim.time();

@@ -89,8 +89,7 @@ impl MissionRun {
     fn robot_cell(&self) -> usize {
         let est = self.sim.estimate();
         self.belief
-            .world_to_cell([est[0], est[1]])
-            .map(|c| self.belief.index(c))
+            .world_to_index(est.position())
             .filter(|&i| !self.layer.costmap().is_blocked(i))
             .unwrap_or(self.planner.start())
     }
@@ -146,7 +145,7 @@ pub(super) fn build_trajectory(
     let mut pts = cell_centres(&m.map, path);
     let est = sim.estimate();
     if let Some(p0) = pts.first_mut() {
-        *p0 = [est[0], est[1]];
+        *p0 = est.position();
     }
     if pts.len() == 1 {
         pts.push(m.goal);

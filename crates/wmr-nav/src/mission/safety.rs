@@ -4,20 +4,15 @@
 use super::collision::{clearance, disc_collides};
 use super::events::{Event, StopReason};
 use super::state::{MissionRun, Stop};
+use crate::geom::Pose;
 
 impl MissionRun {
     /// Counts a collision when the robot's disc starts to overlap an obstacle; stops the robot
     /// (holding its estimated pose) when its disc, moved ahead along its heading, would overlap
     /// one, or when the tracking error `err` exceeds the limit. `t` is the sample's start time.
-    pub(super) fn check_safety(
-        &mut self,
-        t: f64,
-        truth: [f64; 3],
-        err: f64,
-        events: &mut Vec<Event>,
-    ) {
+    pub(super) fn check_safety(&mut self, t: f64, truth: Pose, err: f64, events: &mut Vec<Event>) {
         let radius = self.m.track.robot.radius_m;
-        let pos = [truth[0], truth[1]];
+        let pos = truth.position();
         let touching = disc_collides(&self.world, pos, radius);
         if touching && !self.in_contact {
             self.tally.collisions += 1;
@@ -28,8 +23,8 @@ impl MissionRun {
         let p = &self.m.params;
         if self.stopped.is_none() && v > 0.0 && !touching {
             let ahead = [
-                pos[0] + truth[2].cos() * v * p.collision_lookahead_s,
-                pos[1] + truth[2].sin() * v * p.collision_lookahead_s,
+                pos[0] + truth.theta.cos() * v * p.collision_lookahead_s,
+                pos[1] + truth.theta.sin() * v * p.collision_lookahead_s,
             ];
             if clearance(&self.world, ahead, radius) < radius {
                 self.stop(StopReason::CollisionImminent { t }, t, events);

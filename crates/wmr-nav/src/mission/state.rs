@@ -12,6 +12,7 @@ use super::replan::{build_trajectory, cell_centres, Active};
 use super::result::{MissionResult, PlannedPath};
 use super::{Mission, MissionError};
 use crate::cost::CostLayer;
+use crate::geom::Pose;
 use crate::map::{Occupancy, OccupancyGrid};
 use crate::metrics::Metrics;
 use crate::plan::DStarLite;
@@ -26,7 +27,7 @@ pub(super) struct Stop {
     pub(super) reason: StopReason,
     pub(super) t: f64,
     /// The estimated pose held from the stop on.
-    pub(super) hold: [f64; 3],
+    pub(super) hold: Pose,
 }
 
 /// Counts and records that end up in the [`MissionResult`].
@@ -105,7 +106,7 @@ impl MissionRun {
             }
             _ => 0.0,
         });
-        let start_pose = [m.start[0], m.start[1], heading];
+        let start_pose = Pose::at(m.start, heading);
         let mut track = m.track.clone();
         track.robot.encoder.right_radius_error = m.localization.right_radius_error;
         track.robot.encoder.left_radius_error = m.localization.left_radius_error;
@@ -137,7 +138,7 @@ impl MissionRun {
             in_contact: false,
             stopped: None,
             settle_since: None,
-            last_pos: [start_pose[0], start_pose[1]],
+            last_pos: start_pose.position(),
             k: 0,
             log,
             tally: Tally { planning_ms: vec![first_ms], ..Tally::default() },
@@ -210,7 +211,7 @@ impl MissionRun {
         self.log.records.push(rec);
         self.k += 1;
         let truth = self.sim.true_pose();
-        let pos = [truth[0], truth[1]];
+        let pos = truth.position();
         self.tally.distance_m += (pos[0] - self.last_pos[0]).hypot(pos[1] - self.last_pos[1]);
         self.last_pos = pos;
         self.check_safety(t, truth, err, &mut events);
@@ -227,7 +228,7 @@ impl MissionRun {
             (None, Some(a)) => a.traj.sample(t - a.t0),
             (stop, _) => {
                 let p = stop.as_ref().map_or_else(|| self.sim.estimate(), |s| s.hold);
-                RefState { t, x: p[0], y: p[1], theta: p[2], ..Default::default() }
+                RefState { t, x: p.x, y: p.y, theta: p.theta, ..Default::default() }
             }
         }
     }
