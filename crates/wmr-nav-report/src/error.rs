@@ -27,7 +27,7 @@ pub enum ReportError {
     /// The data handed to a writer or a plot is inconsistent (lengths differ, sizes are zero, ...).
     #[error("invalid input: {0}")]
     InvalidInput(String),
-    /// The drawing library failed while drawing.
+    /// Rasterising a figure's SVG to pixels failed.
     #[error("drawing failed: {0}")]
     Draw(String),
     /// Encoding an image as PNG failed.
@@ -40,8 +40,3 @@ pub enum ReportError {
 
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, ReportError>;
-
-/// Turns a plotters drawing error (any backend) into [`ReportError::Draw`].
-pub(crate) fn draw_err<E: std::fmt::Display>(e: E) -> ReportError {
-    ReportError::Draw(e.to_string())
-}

@@ -8,7 +8,7 @@
 //! | --- | --- | --- |
 //! | [`atomic`] | [`write_atomic`], [`create_out_dir`]: temp file + fsync + rename | - |
 //! | [`csv`] | [`write_csv`], [`Table`]: numeric CSV that round-trips `f64` | - |
-//! | [`plot`] | [`TimePlot`], [`StackedTimePlot`], [`XyPlot`], [`MapPlot`] ([`Figure`]) | Figs. 7, 9-10, 14-17 |
+//! | [`plot`] | [`TimePlot`], [`StackedTimePlot`], [`XyPlot`], [`MapPlot`] ([`Figure`]): the crate's own SVG writer, PNG via `resvg` | Figs. 7, 9-10, 14-17 |
 //! | [`html`] | [`Report`]: one self-contained HTML page (inline CSS and SVG) | - |
 //! | [`style`] | colours ([`palette`]), [`LineStyle`], [`Marker`], [`LegendPos`], [`Size`] | - |
 //!

@@ -3,8 +3,6 @@
 //! The palette is the colour-blind-safe one of Okabe & Ito (2008), reordered so that the first
 //! colours stay distinct in greyscale print as well.
 
-use plotters::style::RGBColor;
-
 /// An sRGB colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Rgb(pub u8, pub u8, pub u8);
@@ -20,10 +18,6 @@ impl Rgb {
         let t = t.clamp(0.0, 1.0);
         let m = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * t).round() as u8;
         Rgb(m(self.0, other.0), m(self.1, other.1), m(self.2, other.2))
-    }
-
-    pub(crate) fn to_plotters(self) -> RGBColor {
-        RGBColor(self.0, self.1, self.2)
     }
 }
 

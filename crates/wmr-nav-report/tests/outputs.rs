@@ -4,6 +4,8 @@ use std::collections::HashSet;
 use std::fs;
 use std::path::Path;
 
+use base64::Engine as _;
+
 use wmr_nav_report::html::MetricRow;
 use wmr_nav_report::{
     palette, write_atomic, write_csv, CellShade, Figure, LegendPos, LineStyle, MapPath, MapPlot,
@@ -201,7 +203,7 @@ fn embedded_raster_decodes_and_shows_walls() {
     let start = svg.find("base64,").unwrap() + 7;
     let end = start + svg[start..].find('"').unwrap();
     let b64 = &svg[start..end];
-    let png = decode_base64(b64);
+    let png = base64::engine::general_purpose::STANDARD.decode(b64).unwrap();
     let img = image::load_from_memory_with_format(&png, image::ImageFormat::Png).unwrap().to_rgb8();
     // Small maps are embedded cell for cell: the border cells are walls, the inside is free.
     assert_eq!((img.width(), img.height()), (40, 20));
@@ -209,29 +211,120 @@ fn embedded_raster_decodes_and_shows_walls() {
     assert_eq!(img.get_pixel(5, 10).0, [255, 255, 255]);
 }
 
-fn decode_base64(s: &str) -> Vec<u8> {
-    let val = |c: u8| match c {
-        b'A'..=b'Z' => c - b'A',
-        b'a'..=b'z' => c - b'a' + 26,
-        b'0'..=b'9' => c - b'0' + 52,
-        b'+' => 62,
-        b'/' => 63,
-        _ => panic!("bad base64 {c}"),
-    };
-    let bytes: Vec<u8> = s.bytes().filter(|c| *c != b'=').map(val).collect();
+/// The value of attribute `name` of an element (`<tag ... name="v" ...>`), as a number.
+fn attr(elem: &str, name: &str) -> Option<f64> {
+    let key = format!(" {name}=\"");
+    let i = elem.find(&key)? + key.len();
+    elem[i..].split('"').next()?.parse().ok()
+}
+
+/// Every `<tag ...>` element of an SVG, with the text up to its closing tag (for `<text>`).
+fn elements<'a>(svg: &'a str, tag: &str) -> Vec<(&'a str, &'a str)> {
+    let open = format!("<{tag} ");
     let mut out = Vec::new();
-    for ch in bytes.chunks(4) {
-        let n =
-            ch.iter().enumerate().fold(0u32, |acc, (i, v)| acc | (u32::from(*v) << (18 - 6 * i)));
-        out.push((n >> 16) as u8);
-        if ch.len() > 2 {
-            out.push((n >> 8) as u8);
-        }
-        if ch.len() > 3 {
-            out.push(n as u8);
-        }
+    let mut rest = svg;
+    while let Some(i) = rest.find(&open) {
+        let e = &rest[i..];
+        let end = e.find('>').unwrap();
+        let body = e[end + 1..].split('<').next().unwrap_or("");
+        out.push((&e[..end], body));
+        rest = &e[end..];
     }
     out
+}
+
+/// A linear map fitted to two (value, pixel) pairs.
+fn fit(a: (f64, f64), b: (f64, f64)) -> impl Fn(f64) -> f64 {
+    let s = (b.1 - a.1) / (b.0 - a.0);
+    move |v| a.1 + s * (v - a.0)
+}
+
+/// The data-to-pixel map of a plot's axes, read from what the SVG draws: the x tick labels
+/// (centred on their ticks) and the horizontal grid lines (at the y ticks, in label order).
+fn axes_of(svg: &str) -> (impl Fn(f64) -> f64, impl Fn(f64) -> f64) {
+    let labels = elements(svg, "text");
+    let ticks = |anchor: &str| -> Vec<(f64, &str)> {
+        labels
+            .iter()
+            .filter(|(e, b)| {
+                e.contains(&format!("text-anchor=\"{anchor}\"")) && b.parse::<f64>().is_ok()
+            })
+            .filter(|(e, _)| e.contains("font-size=\"14.52\""))
+            .map(|(e, b)| (attr(e, if anchor == "middle" { "x" } else { "y" }).unwrap(), *b))
+            .collect()
+    };
+    let xt = ticks("middle");
+    let mut yt = ticks("end");
+    yt.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut rows: Vec<f64> = elements(svg, "line")
+        .iter()
+        .filter(|(e, _)| e.contains("#e1e1e1") && attr(e, "y1") == attr(e, "y2"))
+        .map(|(e, _)| attr(e, "y1").unwrap())
+        .collect();
+    rows.sort_by(f64::total_cmp);
+    assert!(xt.len() >= 2 && yt.len() >= 2 && rows.len() == yt.len(), "{xt:?} {yt:?} {rows:?}");
+    let v = |s: &str| s.parse::<f64>().unwrap();
+    let (x0, x1) = (xt[0], xt[xt.len() - 1]);
+    let n = yt.len() - 1;
+    (fit((v(x0.1), x0.0), (v(x1.1), x1.0)), fit((v(yt[0].1), rows[0]), (v(yt[n].1), rows[n])))
+}
+
+#[test]
+fn map_raster_image_covers_the_map_extent_on_the_axes() {
+    // 12 m x 6 m, lower-left corner at (-1, -2): the map spans x -1..11, y -2..4.
+    let plot = MapPlot::new("Floor", floor_raster(120, 60, 0.1)).with_path(MapPath::new(
+        "path",
+        vec![[0.0, 0.0], [9.0, 2.0]],
+        LineStyle::solid(palette::BLUE),
+    ));
+    let svg = plot.to_svg().unwrap();
+    let (px, py) = axes_of(&svg);
+    let images = elements(&svg, "image");
+    assert_eq!(images.len(), 1);
+    let img = images[0].0;
+    let (x, y) = (attr(img, "x").unwrap(), attr(img, "y").unwrap());
+    let (w, h) = (attr(img, "width").unwrap(), attr(img, "height").unwrap());
+    // Grid lines sit on pixel centres: up to a pixel of slack.
+    let close = |a: f64, b: f64| (a - b).abs() <= 1.0;
+    assert!(
+        close(x, px(-1.0)) && close(x + w, px(11.0)),
+        "x {x}..{} vs {}..{}",
+        x + w,
+        px(-1.0),
+        px(11.0)
+    );
+    assert!(
+        close(y, py(4.0)) && close(y + h, py(-2.0)),
+        "y {y}..{} vs {}..{}",
+        y + h,
+        py(4.0),
+        py(-2.0)
+    );
+    // The raster is drawn below the path: the image comes first in the document.
+    assert!(svg.find("<image").unwrap() < svg.find("<path").unwrap());
+    // In the PNG, the wall at column 60 (x 5.0..5.1 m, rows below the top third) is dark and the
+    // free space beside it white.
+    let png = plot.to_png().unwrap();
+    let img = image::load_from_memory_with_format(&png, image::ImageFormat::Png).unwrap().to_rgb8();
+    let at = |wx: f64, wy: f64| img.get_pixel(px(wx) as u32, py(wy) as u32).0;
+    assert!(at(5.05, 0.5)[0] < 100, "{:?}", at(5.05, 0.5));
+    assert_eq!(at(4.5, 0.5), [255, 255, 255]);
+    assert!(at(-0.95, 0.5)[0] < 100, "left border wall {:?}", at(-0.95, 0.5));
+}
+
+#[test]
+fn colour_bar_is_an_image_with_labelled_ends() {
+    let raster = floor_raster(40, 20, 0.2);
+    let values: Vec<f64> = (0..800).map(|i| f64::from(i % 40) * 0.05).collect();
+    let plot = MapPlot::new("", raster.with_scalar(ScalarField::new("clearance [m]", values)));
+    let svg = plot.to_svg().unwrap();
+    assert_svg_doc(&svg, &["clearance [m]", ">0</text>", ">1.95</text>"]);
+    let images = elements(&svg, "image");
+    assert_eq!(images.len(), 2, "map and colour bar");
+    assert_eq!(attr(images[1].0, "width"), Some(16.0));
+    let (w, h, colours) = png_stats(&plot.to_png().unwrap());
+    assert_eq!((w, h), (plot.size().width, plot.size().height));
+    assert!(colours > 50);
 }
 
 #[test]
@@ -254,7 +347,10 @@ fn large_map_renders() {
     ));
     let svg = plot.to_svg().unwrap();
     assert_svg_doc(&svg, &["clearance [m]"]);
-    assert_eq!(svg.matches("<image").count(), 1);
+    // One image for the map, one for the colour bar; the map's is resampled to at most 1.5 times
+    // its displayed size, not 2000 x 2000.
+    assert_eq!(svg.matches("<image").count(), 2);
+    assert!(svg.len() < 1_000_000, "{} bytes", svg.len());
     let (w, h, colours) = png_stats(&plot.to_png().unwrap());
     assert_eq!((w, h), (plot.size().width, plot.size().height));
     assert!(colours > 50);

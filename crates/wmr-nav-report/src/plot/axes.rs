@@ -1,19 +1,18 @@
 //! Axes shared by all plots: ranges, ticks, grid, the data-to-pixel map, clipping and line
 //! simplification.
 
-use plotters::coord::Shift;
-use plotters::prelude::*;
-use plotters::style::FontStyle;
+use super::font::text_width;
+use super::svg::{HAlign, Paint, Rect, Stroke, Svg, TextStyle, VAlign};
+use crate::style::{palette, Rgb};
 
-use super::render::FONT;
-use crate::error::{draw_err, Result};
-use crate::style::{palette, Dash, LineStyle, Rgb};
+/// Font sizes (the em), px.
+pub(crate) const TITLE_PX: f64 = 20.16;
+pub(crate) const AXIS_PX: f64 = 16.13;
+pub(crate) const TICK_PX: f64 = 14.52;
+pub(crate) const LEGEND_PX: f64 = 14.52;
 
-/// Font sizes in plotters' convention (the SVG `font-size`, the em, is this / 1.24).
-pub(crate) const TITLE_PX: u32 = 25;
-pub(crate) const AXIS_PX: u32 = 20;
-pub(crate) const TICK_PX: u32 = 18;
-pub(crate) const LEGEND_PX: u32 = 18;
+/// Room a rotated axis label takes across its line, px.
+pub(crate) const AXIS_LINE_H: f64 = 20.0;
 
 /// Line simplification tolerance, px: far below what the eye (or anti-aliasing) resolves.
 pub(crate) const TOL: f64 = 0.1;
@@ -21,52 +20,35 @@ pub(crate) const TOL: f64 = 0.1;
 /// Height reserved above the axes for a figure title, px.
 pub(crate) const TITLE_H: u32 = 38;
 
-/// Text colour (the palette's near-black).
-static TEXT: RGBColor = RGBColor(palette::BLACK.0, palette::BLACK.1, palette::BLACK.2);
+/// Colour of the frame, ticks and colour-bar edge.
+pub(crate) const AXIS_COLOR: Rgb = Rgb(90, 90, 90);
 
-pub(crate) fn font(px: u32) -> TextStyle<'static> {
-    TextStyle::from((FONT, px).into_font()).color(&TEXT)
+/// Length of a tick mark, px; tick labels keep twice that from the axis.
+const TICK_LEN: f64 = 4.0;
+
+/// Width of `text` at `size` px in the regular font, px.
+pub(crate) fn text_size(text: &str, size: f64) -> f64 {
+    text_width(text, size, false)
 }
 
-pub(crate) fn bold(px: u32) -> TextStyle<'static> {
-    TextStyle::from((FONT, px).into_font().style(FontStyle::Bold)).color(&TEXT)
-}
-
-/// Width and height of `text` at `px`, px (0 if the font is unavailable).
-pub(crate) fn text_size(text: &str, px: u32) -> (u32, u32) {
-    (FONT, px).into_font().box_size(text).unwrap_or((0, px))
-}
-
-/// Width of `text` in the bold title font at `px`, px (with a little slack).
-pub(crate) fn title_width(text: &str, px: u32) -> u32 {
-    let w = (FONT, px)
-        .into_font()
-        .style(FontStyle::Bold)
-        .box_size(text)
-        .map_or_else(|_| text_size(text, px).0, |b| b.0);
-    w + w / 16
+/// Width of `text` in the bold title font at `size`, px (with a little slack).
+pub(crate) fn title_width(text: &str, size: f64) -> f64 {
+    text_width(text, size, true) * 1.06
 }
 
 /// Draws a centred figure title at the top of `area` and returns the rest of the area.
-pub(crate) fn draw_title<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    title: &str,
-) -> Result<DrawingArea<DB, Shift>> {
+pub(crate) fn draw_title(svg: &mut Svg, area: Rect, title: &str) -> Rect {
     if title.is_empty() {
-        return Ok(area.margin(8, 0, 0, 0));
+        return area.split_top(8.0).1;
     }
-    let (w, _) = area.dim_in_pixel();
     // Shrink a title that would not fit, down to the tick size.
-    let mut px = TITLE_PX;
-    while px > TICK_PX && title_width(title, px) + 24 > w {
-        px -= 1;
+    let mut size = TITLE_PX;
+    while size > TICK_PX && title_width(title, size) + 24.0 > area.w {
+        size -= 0.5;
     }
-    let style = bold(px).pos(plotters::style::text_anchor::Pos::new(
-        plotters::style::text_anchor::HPos::Center,
-        plotters::style::text_anchor::VPos::Center,
-    ));
-    area.draw_text(title, &style, (w as i32 / 2, TITLE_H as i32 / 2 + 2)).map_err(draw_err)?;
-    Ok(area.split_vertically(TITLE_H).1)
+    let st = TextStyle::new(size, HAlign::Center, VAlign::Center).bold();
+    svg.text((area.x + area.w / 2.0, area.y + f64::from(TITLE_H) / 2.0 + 2.0), title, st);
+    area.split_top(f64::from(TITLE_H)).1
 }
 
 /// A data range `lo..hi` covering `values` (finite ones only) with `pad` of the span added on
@@ -111,6 +93,35 @@ pub(crate) fn equal_aspect(
     (grow(x, w), grow(y, h))
 }
 
+/// Tick values for `range`: the finest step of 1, 2 or 5 times a power of ten that gives at most
+/// `max_n` ticks inside the range.
+pub(crate) fn ticks(range: (f64, f64), max_n: usize) -> Vec<f64> {
+    let (lo, hi) = (range.0.min(range.1), range.0.max(range.1));
+    let span = hi - lo;
+    if max_n == 0 || !(span.is_finite() && span > 0.0) {
+        return Vec::new();
+    }
+    // Indices of the first and last multiple of `step` in the range (a hair of slack keeps the
+    // range's own ends, which float noise may put just outside).
+    let bounds = |step: f64| ((lo / step - 1e-9).ceil(), (hi / step + 1e-9).floor());
+    let count = |step: f64| {
+        let (a, b) = bounds(step);
+        b - a + 1.0
+    };
+    let mut step = 10f64.powf(span.log10().floor() + 1.0);
+    'refine: for _ in 0..40 {
+        let decade = step;
+        for finer in [decade / 2.0, decade / 5.0, decade / 10.0] {
+            if count(finer) > max_n as f64 {
+                break 'refine;
+            }
+            step = finer;
+        }
+    }
+    let (a, b) = bounds(step);
+    (0..=((b - a).max(-1.0) as i64)).map(|k| (a + k as f64) * step).collect()
+}
+
 /// Formats a tick value: rounds away float noise at a millionth of the axis span, then prints
 /// the shortest decimal (`0.3`, not `0.30000000000000004`; never `-0`).
 pub(crate) fn fmt_tick(v: f64, span: f64) -> String {
@@ -134,25 +145,12 @@ pub(crate) fn fmt_tick(v: f64, span: f64) -> String {
     }
 }
 
-/// Pixels needed left of the axes for the y tick labels of range `y` (about `n` ticks) and the
+/// Pixels needed left of the axes for the y tick labels of range `y` (at most `n` ticks) and the
 /// rotated y label; `extra` widens it (for ranges that may still grow).
 pub(crate) fn y_area_for(y: (f64, f64), n: usize, extra: u32) -> u32 {
     let span = y.1 - y.0;
-    let mut w = 0;
-    if span.is_finite() && span > 0.0 {
-        let raw = span / n.max(1) as f64;
-        let mag = 10f64.powf(raw.log10().floor());
-        let step = [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * mag).find(|s| *s >= raw).unwrap_or(raw);
-        let mut v = (y.0 / step).ceil() * step;
-        for _ in 0..60 {
-            if v > y.1 + step * 1e-9 {
-                break;
-            }
-            w = w.max(text_size(&fmt_tick(v, span), TICK_PX).0);
-            v += step;
-        }
-    }
-    (w + extra + 18 + AXIS_PX).max(48)
+    let w = ticks(y, n).iter().map(|v| text_size(&fmt_tick(*v, span), TICK_PX)).fold(0.0, f64::max);
+    ((w.ceil() + f64::from(extra) + 18.0 + AXIS_LINE_H) as u32).max(48)
 }
 
 /// Options for [`build_axes`].
@@ -169,7 +167,7 @@ pub(crate) struct AxesSpec<'a> {
     pub x_area: u32,
     /// Pixels of free margin right of the axes.
     pub right: u32,
-    /// Approximate number of ticks per axis.
+    /// Most ticks per axis.
     pub x_ticks_n: usize,
     pub y_ticks_n: usize,
 }
@@ -210,90 +208,79 @@ impl PixelMap {
         )
     }
 
-    /// The plot rectangle in pixels: left, top, right, bottom.
-    pub fn rect(&self) -> (i32, i32, i32, i32) {
-        (
-            self.px.0.round() as i32,
-            self.py.1.round() as i32,
-            self.px.1.round() as i32,
-            self.py.0.round() as i32,
-        )
+    /// The plot rectangle in pixels.
+    pub fn rect(&self) -> Rect {
+        let (l, r) = (self.px.0.min(self.px.1), self.px.0.max(self.px.1));
+        let (t, b) = (self.py.0.min(self.py.1), self.py.0.max(self.py.1));
+        Rect::new(l, t, r - l, b - t)
     }
 }
 
-/// Free margin left of the y label and below the x label, px (keeps glyphs off the edge).
+/// Free margin above the axes, left of the y label and below the x label, px (keeps glyphs off
+/// the edge).
+const TOP: u32 = 6;
 const LEFT: u32 = 8;
 const BOTTOM: u32 = 6;
 
-/// Pixel width and height of the plot rectangle the axes will get inside `area`.
+/// Pixel width and height of the plot rectangle the axes will get inside an area.
 pub(crate) fn plot_area_px(area_w: u32, area_h: u32, spec: &AxesSpec<'_>) -> (u32, u32) {
     let x_area = if spec.x_ticks { spec.x_area + BOTTOM } else { 6 };
     (
         area_w.saturating_sub(LEFT + spec.y_area + spec.right).max(1),
-        area_h.saturating_sub(x_area + 6).max(1),
+        area_h.saturating_sub(x_area + TOP).max(1),
     )
 }
 
-/// Draws the grid, the frame, ticks and axis labels in `area` and returns the pixel map.
-pub(crate) fn build_axes<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    spec: &AxesSpec<'_>,
-) -> Result<PixelMap> {
-    let x_area = if spec.x_ticks { spec.x_area } else { 6 };
-    let bottom = if spec.x_ticks { BOTTOM } else { 0 };
-    let mut chart = ChartBuilder::on(area)
-        .margin_top(6)
-        .margin_left(LEFT)
-        .margin_bottom(bottom)
-        .margin_right(spec.right)
-        .x_label_area_size(x_area)
-        .y_label_area_size(spec.y_area)
-        .build_cartesian_2d(spec.x.0..spec.x.1, spec.y.0..spec.y.1)
-        .map_err(draw_err)?;
-    let (xs, ys) = (spec.x.1 - spec.x.0, spec.y.1 - spec.y.0);
-    let xf = |v: &f64| fmt_tick(*v, xs);
-    let yf = |v: &f64| fmt_tick(*v, ys);
-    let none = |_: &f64| String::new();
-    let grid = palette::GRID.to_plotters();
-    let axis = Rgb(90, 90, 90).to_plotters();
-    {
-        let mut mesh = chart.configure_mesh();
-        mesh.x_labels(spec.x_ticks_n)
-            .y_labels(spec.y_ticks_n)
-            .max_light_lines(0)
-            .bold_line_style(grid.stroke_width(1))
-            .axis_style(axis.stroke_width(1))
-            .label_style(font(TICK_PX))
-            .axis_desc_style(font(AXIS_PX))
-            .y_desc(spec.y_label)
-            .y_label_formatter(&yf)
-            .set_all_tick_mark_size(4);
-        if spec.x_ticks {
-            mesh.x_desc(spec.x_label).x_label_formatter(&xf);
-        } else {
-            mesh.x_label_formatter(&none);
-        }
-        mesh.draw().map_err(draw_err)?;
+/// The middle of the pixel row or column at `v`: 1 px lines drawn there are crisp.
+fn crisp(v: f64) -> f64 {
+    v.floor() + 0.5
+}
+
+/// Draws the grid, tick marks, tick labels and axis labels in `area` and returns the pixel map
+/// of the plot rectangle (whole pixels; the frame comes later, above the data: [`draw_frame`]).
+pub(crate) fn build_axes(svg: &mut Svg, area: Rect, spec: &AxesSpec<'_>) -> PixelMap {
+    let (pw, ph) = plot_area_px(area.w as u32, area.h as u32, spec);
+    let l = (area.x + f64::from(LEFT + spec.y_area)).round();
+    let t = (area.y + f64::from(TOP)).round();
+    let (r, b) = (l + f64::from(pw), t + f64::from(ph));
+    let map = PixelMap { x: spec.x, y: spec.y, px: (l, r), py: (b, t) };
+    let grid = Stroke::new(palette::GRID, 1.0);
+    let tick = Stroke::new(AXIS_COLOR, 1.0);
+    let xt = ticks(spec.x, spec.x_ticks_n);
+    let yt = ticks(spec.y, spec.y_ticks_n);
+    for &v in &xt {
+        let x = crisp(map.map(v, spec.y.0).0.min(r - 1.0));
+        svg.line((x, t), (x, b), grid);
+        svg.line((x, b), (x, b + TICK_LEN), tick);
     }
-    let (x0, y0) = chart.backend_coord(&(spec.x.0, spec.y.0));
-    let (x1, y1) = chart.backend_coord(&(spec.x.1, spec.y.1));
-    let map = PixelMap {
-        x: spec.x,
-        y: spec.y,
-        px: (f64::from(x0), f64::from(x1)),
-        py: (f64::from(y0), f64::from(y1)),
-    };
-    Ok(map)
+    for &v in &yt {
+        let y = crisp(map.map(spec.x.0, v).1.min(b - 1.0));
+        svg.line((l, y), (r, y), grid);
+        svg.line((l - TICK_LEN, y), (l, y), tick);
+    }
+    let label = TextStyle::new(TICK_PX, HAlign::Right, VAlign::Center);
+    let span = spec.y.1 - spec.y.0;
+    for &v in &yt {
+        svg.text((l - 2.0 * TICK_LEN, map.map(spec.x.0, v).1), &fmt_tick(v, span), label);
+    }
+    let axis = TextStyle::new(AXIS_PX, HAlign::Center, VAlign::Top).vertical();
+    svg.text((area.x + f64::from(LEFT), (t + b) / 2.0), spec.y_label, axis);
+    if spec.x_ticks {
+        let label = TextStyle::new(TICK_PX, HAlign::Center, VAlign::Top);
+        let span = spec.x.1 - spec.x.0;
+        for &v in &xt {
+            svg.text((map.map(v, spec.y.0).0, b + 2.0 * TICK_LEN), &fmt_tick(v, span), label);
+        }
+        let axis = TextStyle::new(AXIS_PX, HAlign::Center, VAlign::Bottom);
+        svg.text(((l + r) / 2.0, b + f64::from(spec.x_area)), spec.x_label, axis);
+    }
+    map
 }
 
 /// Draws the thin frame around the plot rectangle (after the data, so lines do not cover it).
-pub(crate) fn draw_frame<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    map: &PixelMap,
-) -> Result<()> {
-    let (l, t, r, b) = map.rect();
-    root.draw(&Rectangle::new([(l, t), (r, b)], Rgb(90, 90, 90).to_plotters().stroke_width(1)))
-        .map_err(draw_err)
+pub(crate) fn draw_frame(svg: &mut Svg, map: &PixelMap) {
+    let r = map.rect();
+    svg.rect(Rect::new(r.x + 0.5, r.y + 0.5, r.w - 1.0, r.h - 1.0), Paint::edge(AXIS_COLOR, 1.0));
 }
 
 /// Liang-Barsky: the part of segment `a -> b` inside the rectangle, if any.
@@ -324,7 +311,6 @@ fn clip_segment(
     }
     Some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
 }
-
 /// Splits a polyline at non-finite samples and clips it to the map's ranges; returns runs in
 /// pixel coordinates, each simplified to `tol` px.
 pub(crate) fn pixel_runs(xs: &[f64], ys: &[f64], map: &PixelMap, tol: f64) -> Vec<Vec<(f64, f64)>> {
@@ -420,46 +406,6 @@ pub(crate) fn simplify(pts: &[(f64, f64)], tol: f64) -> Vec<(f64, f64)> {
     pts.iter().zip(keep).filter(|(_, k)| *k).map(|(p, _)| *p).collect()
 }
 
-/// SVG `<path>` elements stroking pixel runs with a line style (sub-pixel coordinates, native
-/// dashes, round joins).
-pub(crate) fn svg_lines(runs: &[Vec<(f64, f64)>], style: &LineStyle) -> String {
-    use std::fmt::Write;
-    let mut out = String::new();
-    let color = style.color.hex();
-    let w = style.width;
-    let (cap, dash) = match (style.dash, style.dash_pattern()) {
-        (Dash::Dotted, _) => ("round", format!(" stroke-dasharray=\"0.1 {}\"", 2 * w + 2)),
-        (_, Some((on, off))) => ("butt", format!(" stroke-dasharray=\"{on} {off}\"")),
-        _ => ("round", String::new()),
-    };
-    for run in runs {
-        match run.len() {
-            0 => {}
-            1 => {
-                let _ = writeln!(
-                    out,
-                    "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{}\" fill=\"{color}\"/>",
-                    run[0].0,
-                    run[0].1,
-                    w.max(2)
-                );
-            }
-            _ => {
-                let mut d = String::with_capacity(run.len() * 14);
-                for (i, p) in run.iter().enumerate() {
-                    let _ = write!(d, "{}{:.1} {:.1}", if i == 0 { "M" } else { " L" }, p.0, p.1);
-                }
-                let _ = writeln!(
-                    out,
-                    "<path d=\"{d}\" fill=\"none\" stroke=\"{color}\" stroke-width=\"{w}\" \
-                     stroke-linejoin=\"round\" stroke-linecap=\"{cap}\"{dash}/>"
-                );
-            }
-        }
-    }
-    out
-}
-
 /// Integer pixel points of all runs (for choosing a free legend corner).
 pub(crate) fn run_points(runs: &[Vec<(f64, f64)>]) -> impl Iterator<Item = (f64, f64)> + '_ {
     runs.iter().flat_map(|r| {
@@ -488,6 +434,21 @@ mod tests {
         assert_eq!(fmt_tick(0.0005, 0.002), "0.0005");
         assert_eq!(fmt_tick(2e-5, 1e-4), "2e-5");
         assert_eq!(fmt_tick(1.5e7, 1e8), "1.5e7");
+    }
+
+    #[test]
+    fn ticks_use_steps_of_one_two_five() {
+        assert_eq!(ticks((0.0, 240.0), 10), vec![0.0, 50.0, 100.0, 150.0, 200.0]);
+        assert_eq!(ticks((0.0, 1.0), 7), vec![0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]);
+        assert_eq!(ticks((-0.03, 0.045), 7).len(), 4);
+        assert_eq!(ticks((3.0, 3.0), 7), Vec::<f64>::new());
+        for (lo, hi, n) in
+            [(0.0, 81.0, 10), (-1.2e-4, 3.3e-4, 7), (1e6, 1e6 + 3.0, 8), (-5.0, 5.0, 2)]
+        {
+            let t = ticks((lo, hi), n);
+            assert!(!t.is_empty() && t.len() <= n, "{lo}..{hi}: {t:?}");
+            assert!(t.iter().all(|v| *v >= lo - 1e-9 * (hi - lo) && *v <= hi + 1e-9 * (hi - lo)));
+        }
     }
 
     #[test]

@@ -5,18 +5,17 @@
 //! output is that SVG rasterised). A 2000 x 2000-cell map therefore costs about as much as a
 //! small one.
 
-use plotters::coord::Shift;
-use plotters::prelude::*;
-
 use super::axes::{
-    build_axes, draw_frame, draw_title, equal_aspect, fmt_tick, font, pixel_runs, plot_area_px,
-    svg_lines, text_size, usable, y_area_for, AxesSpec, PixelMap, AXIS_PX, TICK_PX, TITLE_H, TOL,
+    build_axes, draw_frame, draw_title, equal_aspect, fmt_tick, pixel_runs, plot_area_px,
+    text_size, usable, y_area_for, AxesSpec, PixelMap, AXIS_COLOR, AXIS_LINE_H, AXIS_PX, TICK_PX,
+    TITLE_H, TOL,
 };
 use super::legend::{self, draw_marker, Entry, Key};
 use super::raster::{colormap_rgb, encode_png, resample, Window};
-use super::render::{svg_image, Injector, Render};
+use super::render::Render;
+use super::svg::{HAlign, Paint, Rect, Stroke, Svg, TextStyle, VAlign};
 use super::{impl_figure, PointMark};
-use crate::error::{draw_err, ReportError, Result};
+use crate::error::{ReportError, Result};
 use crate::style::{palette, LegendPos, LineStyle, Rgb, Size};
 
 /// What one map cell shows.
@@ -418,12 +417,11 @@ impl MapPlot {
         match &self.raster.scalar {
             Some(s) => {
                 let (lo, hi) = s.value_range();
-                let tw = [lo, hi]
+                let tw = colorbar_ticks(lo, hi)
                     .iter()
-                    .map(|v| text_size(&fmt_tick(*v, hi - lo), TICK_PX).0)
-                    .max()
-                    .unwrap_or(0);
-                20 + 16 + 6 + tw + 8 + AXIS_PX + 8
+                    .map(|v| text_size(&fmt_tick(*v, hi - lo), TICK_PX))
+                    .fold(0.0, f64::max);
+                (20.0 + 16.0 + 6.0 + tw.ceil() + 8.0 + AXIS_LINE_H + 8.0) as u32
             }
             None => 0,
         }
@@ -432,7 +430,7 @@ impl MapPlot {
     fn spec(&self) -> AxesSpec<'_> {
         let entries = self.entries();
         let legend_w = if self.legend == LegendPos::Right && !entries.is_empty() {
-            legend::box_size(&entries).0 + 16
+            legend::box_size(&entries).0 as u32 + 16
         } else {
             0
         };
@@ -495,14 +493,15 @@ fn clip_polygon(poly: &[(f64, f64)], rect: (f64, f64, f64, f64)) -> Vec<(f64, f6
     out
 }
 
+/// The values the colour bar labels: its ends and quarters.
+fn colorbar_ticks(lo: f64, hi: f64) -> [f64; 5] {
+    [0.0, 0.25, 0.5, 0.75, 1.0].map(|f| lo + f * (hi - lo))
+}
+
 impl MapPlot {
-    /// Draws a placeholder where the raster goes and returns the raster image to inject.
-    fn draw_raster<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        map: &PixelMap,
-        inj: &mut Injector,
-    ) -> Result<()> {
+    /// Draws the part of the raster inside the view as one embedded PNG image, stretched over
+    /// exactly the world rectangle it shows.
+    fn draw_raster(&self, svg: &mut Svg, map: &PixelMap) -> Result<()> {
         let r = &self.raster;
         let (emin, emax) = r.extent();
         let x0 = map.x.0.max(emin[0]);
@@ -520,10 +519,8 @@ impl MapPlot {
         };
         let (pl, pt) = map.map(x0, y1);
         let (pr, pb) = map.map(x1, y0);
-        let (px, py) = (pl.round() as i32, pt.round() as i32);
-        let w = (pr.round() as i32 - px).max(1) as u32;
-        let h = (pb.round() as i32 - py).max(1) as u32;
-        let colors = r.colors();
+        let w = (pr - pl).round().max(1.0) as u32;
+        let h = (pb - pt).round().max(1.0) as u32;
         // Embed at the map's own resolution when that is not much finer than the figure;
         // otherwise at 1.5x the displayed size (sharp on high-DPI screens, still small).
         let nat_w = (win.c1 - win.c0).ceil().max(1.0) as u32;
@@ -533,85 +530,55 @@ impl MapPlot {
         } else {
             (w * 3 / 2, h * 3 / 2, false)
         };
-        let buf = resample(&colors, r.width, r.height, win, iw, ih);
+        let buf = resample(&r.colors(), r.width, r.height, win, iw, ih);
         let png = encode_png(&buf, iw, ih)?;
-        inj.place(root, svg_image(px, py, w, h, &png, pixelated))
+        svg.image(Rect::new(pl, pt, pr - pl, pb - pt), &png, pixelated);
+        Ok(())
     }
 
-    fn draw_obstacles<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        map: &PixelMap,
-    ) -> Result<()> {
-        let (l, t, r, b) = map.rect();
-        let rect = (f64::from(l), f64::from(t), f64::from(r), f64::from(b));
-        let fill = obstacle_fill(self.obstacle_color).to_plotters().filled();
-        let edge = self.obstacle_color.to_plotters().stroke_width(2);
+    fn draw_obstacles(&self, svg: &mut Svg, map: &PixelMap) {
+        let r = map.rect();
+        let rect = (r.x, r.y, r.right(), r.bottom());
+        let paint =
+            Paint::fill(obstacle_fill(self.obstacle_color)).with_edge(self.obstacle_color, 2.0);
         for o in &self.obstacles {
             let px: Vec<(f64, f64)> = o.polygon().into_iter().map(|(x, y)| map.map(x, y)).collect();
             if px.iter().any(|p| !(p.0.is_finite() && p.1.is_finite())) {
                 continue;
             }
-            let clipped = clip_polygon(&px, rect);
-            if clipped.len() < 3 {
-                continue;
-            }
-            let pts: Vec<(i32, i32)> =
-                clipped.iter().map(|p| (p.0.round() as i32, p.1.round() as i32)).collect();
-            root.draw(&Polygon::new(pts.clone(), fill)).map_err(draw_err)?;
-            let mut closed = pts;
-            closed.push(closed[0]);
-            root.draw(&PathElement::new(closed, edge)).map_err(draw_err)?;
+            svg.polygon(&clip_polygon(&px, rect), paint);
         }
-        Ok(())
     }
 
-    fn draw_colorbar<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        map: &PixelMap,
-    ) -> Result<()> {
+    /// The colour bar right of the map: the colour map as a one-pixel-wide image, ticks at the
+    /// ends and quarters, and the field's label.
+    fn draw_colorbar(&self, svg: &mut Svg, map: &PixelMap) -> Result<()> {
         let Some(s) = &self.raster.scalar else { return Ok(()) };
         let (lo, hi) = s.value_range();
-        let (_, t, r, b) = map.rect();
-        let x = r + 20;
-        let bar_h = (b - t).clamp(40, 420);
-        let top = t + ((b - t) - bar_h) / 2;
-        let steps = 96;
-        for k in 0..steps {
-            let y0 = top + bar_h * k / steps;
-            let y1 = top + bar_h * (k + 1) / steps;
-            let v = 1.0 - (f64::from(k) + 0.5) / f64::from(steps);
+        let plot = map.rect();
+        let x = plot.right() + 20.0;
+        let bar_h = plot.h.clamp(40.0, 420.0).round();
+        let top = (plot.y + (plot.h - bar_h) / 2.0).round();
+        let rows = bar_h as u32;
+        let mut ramp = Vec::with_capacity(3 * rows as usize);
+        for k in 0..rows {
+            let v = 1.0 - (f64::from(k) + 0.5) / f64::from(rows);
             let c = palette::WHITE.mix(colormap_rgb(s.colormap, v), s.alpha);
-            root.draw(&Rectangle::new([(x, y0), (x + 16, y1)], c.to_plotters().filled()))
-                .map_err(draw_err)?;
+            ramp.extend([c.0, c.1, c.2]);
         }
-        let grey = Rgb(90, 90, 90).to_plotters();
-        root.draw(&Rectangle::new([(x, top), (x + 16, top + bar_h)], grey.stroke_width(1)))
-            .map_err(draw_err)?;
-        let tick_style = font(TICK_PX).pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Center,
-        ));
-        let mut tw = 0;
-        for k in 0..=4 {
-            let f = f64::from(k) / 4.0;
-            let v = lo + f * (hi - lo);
-            let y = top + bar_h - (f * f64::from(bar_h)).round() as i32;
-            root.draw(&PathElement::new(vec![(x + 16, y), (x + 20, y)], grey.stroke_width(1)))
-                .map_err(draw_err)?;
-            let label = fmt_tick(v, hi - lo);
-            tw = tw.max(text_size(&label, TICK_PX).0 as i32);
-            root.draw_text(&label, &tick_style, (x + 23, y)).map_err(draw_err)?;
+        svg.image(Rect::new(x, top, 16.0, bar_h), &encode_png(&ramp, 1, rows)?, false);
+        svg.rect(Rect::new(x + 0.5, top + 0.5, 15.0, bar_h - 1.0), Paint::edge(AXIS_COLOR, 1.0));
+        let label = TextStyle::new(TICK_PX, HAlign::Left, VAlign::Center);
+        let mut tw: f64 = 0.0;
+        for (k, v) in colorbar_ticks(lo, hi).into_iter().enumerate() {
+            let y = top + bar_h - 0.5 - (k as f64 / 4.0 * (bar_h - 1.0)).round();
+            svg.line((x + 16.0, y), (x + 20.0, y), Stroke::new(AXIS_COLOR, 1.0));
+            let text = fmt_tick(v, hi - lo);
+            tw = tw.max(text_size(&text, TICK_PX));
+            svg.text((x + 23.0, y), &text, label);
         }
-        let label_style = font(AXIS_PX).transform(plotters::style::FontTransform::Rotate90).pos(
-            plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Center,
-                plotters::style::text_anchor::VPos::Top,
-            ),
-        );
-        root.draw_text(&s.label, &label_style, (x + 23 + tw + 8 + AXIS_PX as i32, top + bar_h / 2))
-            .map_err(draw_err)?;
+        let axis = TextStyle::new(AXIS_PX, HAlign::Center, VAlign::Top).vertical();
+        svg.text((x + 23.0 + tw.ceil() + 8.0, top + bar_h / 2.0), &s.label, axis);
         Ok(())
     }
 }
@@ -631,52 +598,43 @@ impl Render for MapPlot {
         Size::new(width, height)
     }
 
-    fn render<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        inj: &mut Injector,
-    ) -> Result<()> {
+    fn render(&self, svg: &mut Svg, area: Rect) -> Result<()> {
         self.raster.validate()?;
-        let area = draw_title(root, &self.title)?;
+        let area = draw_title(svg, area, &self.title);
         let mut spec = self.spec();
-        let (w, h) = area.dim_in_pixel();
-        let (pw, ph) = plot_area_px(w, h, &spec);
+        let (pw, ph) = plot_area_px(area.w as u32, area.h as u32, &spec);
         let (x, y) = self.view_ranges();
         (spec.x, spec.y) = equal_aspect(x, y, pw, ph);
-        let map = build_axes(&area, &spec)?;
-        self.draw_raster(root, &map, inj)?;
-        self.draw_obstacles(root, &map)?;
-        let mut lines = String::new();
+        let map = build_axes(svg, area, &spec);
+        self.draw_raster(svg, &map)?;
+        self.draw_obstacles(svg, &map);
         for p in &self.paths {
             let xs: Vec<f64> = p.points.iter().map(|q| q[0]).collect();
             let ys: Vec<f64> = p.points.iter().map(|q| q[1]).collect();
-            let runs = pixel_runs(&xs, &ys, &map, TOL);
-            lines.push_str(&svg_lines(&runs, &p.style));
+            svg.lines(&pixel_runs(&xs, &ys, &map, TOL), &p.style);
         }
-        inj.place(root, lines)?;
         for p in &self.points {
             let inside = p.pos[0] >= spec.x.0
                 && p.pos[0] <= spec.x.1
                 && p.pos[1] >= spec.y.0
                 && p.pos[1] <= spec.y.1;
             if inside {
-                let (px, py) = map.map(p.pos[0], p.pos[1]);
-                draw_marker(root, (px.round() as i32, py.round() as i32), &p.marker)?;
+                draw_marker(svg, map.map(p.pos[0], p.pos[1]), &p.marker);
             }
         }
-        draw_frame(root, &map)?;
-        self.draw_colorbar(root, &map)?;
+        draw_frame(svg, &map);
+        self.draw_colorbar(svg, &map)?;
         let entries = self.entries();
         match self.legend {
             LegendPos::Hidden => {}
             LegendPos::Right => {
-                let (_, t, r, _) = map.rect();
-                let cb = self.colorbar_w() as i32;
-                legend::draw(root, inj, &entries, (r + 12 + cb, t), false)?;
+                let r = map.rect();
+                let cb = f64::from(self.colorbar_w());
+                legend::draw(svg, &entries, (r.right() + 12.0 + cb, r.y), false);
             }
             pos => {
                 let at = legend::inside_corner(pos, &map, legend::box_size(&entries), &[]);
-                legend::draw(root, inj, &entries, at, true)?;
+                legend::draw(svg, &entries, at, true);
             }
         }
         Ok(())

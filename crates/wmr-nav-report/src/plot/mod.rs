@@ -1,4 +1,4 @@
-//! Figures drawn with `plotters`, each rendered to SVG text or PNG bytes.
+//! Figures, each rendered to SVG text or PNG bytes.
 //!
 //! - [`TimePlot`]: signals over time (v, w, V_d, adaptive parameters; the paper's Fig. 10 / 17).
 //! - [`StackedTimePlot`]: several panels sharing the time axis (e_x, e_y, e_theta; Fig. 9 / 16).
@@ -6,17 +6,28 @@
 //! - [`MapPlot`]: an occupancy map drawn as an image in world metres, with planned, replanned
 //!   and driven paths, obstacles and markers (Figs. 14-15).
 //!
-//! Every figure implements [`Figure`]. A figure is drawn once, as SVG (text as `<text>` in the
-//! generic `sans-serif` family); the PNG is that SVG rasterised (anti-aliased) with DejaVu Sans
-//! embedded in the binary, so output never depends on the fonts installed on the machine.
-//! Text layout uses the same embedded font. Non-finite samples split a line (drawn as a gap); lines are
-//! clipped to the axes and simplified to a quarter pixel, so long logs stay small in SVG.
+//! Every figure implements [`Figure`]. A figure is drawn once, as SVG, by the crate's own small
+//! SVG writer: axes, ticks, legends, markers and colour bars are laid out here in pixel
+//! coordinates, lines keep sub-pixel coordinates and native SVG dashes, and raster layers (the
+//! occupancy map, the colour bar) are `<image>` elements holding a base64 PNG. The PNG output is
+//! that SVG rasterised (anti-aliased) by `resvg` with DejaVu Sans embedded in the binary, so
+//! output never depends on the fonts installed on the machine; text layout measures the same
+//! embedded font. Non-finite samples split a line (drawn as a gap); lines are clipped to the axes
+//! and simplified to a tenth of a pixel, so long logs stay small in SVG.
+//!
+//! Why its own writer rather than a plotting library: every PNG is made from the SVG, and the
+//! layout (ticks, legends, colour bars, clipping, simplification) is this crate's own, so a
+//! plotting library would only stand between the layout and the SVG text. `plotters`' SVG
+//! backend, for one, works in whole pixels, draws dashes as separate segments and embeds bitmaps
+//! only at their displayed size; the writer here is a few hundred lines and has none of that.
 
 mod axes;
+mod font;
 mod legend;
 mod map;
 mod raster;
 mod render;
+mod svg;
 mod time;
 mod xy;
 
@@ -125,13 +136,14 @@ pub trait Figure {
     ///
     /// # Errors
     /// [`ReportError::InvalidInput`] for inconsistent data (lengths differ, bad raster, size out
-    /// of range); [`ReportError::Draw`] if drawing fails.
+    /// of range); [`ReportError::Png`] if an embedded image cannot be encoded.
     fn to_svg(&self) -> Result<String>;
 
     /// The figure as PNG bytes (RGB, 8 bit).
     ///
     /// # Errors
-    /// As [`Figure::to_svg`], plus [`ReportError::Png`] if encoding fails.
+    /// As [`Figure::to_svg`], plus [`ReportError::Draw`] if the SVG cannot be rasterised and
+    /// [`ReportError::Png`] if encoding fails.
     fn to_png(&self) -> Result<Vec<u8>>;
 
     /// Writes `<dir>/<stem>.svg` and `<dir>/<stem>.png` atomically and returns their paths.

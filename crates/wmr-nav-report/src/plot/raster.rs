@@ -1,4 +1,4 @@
-//! Pixel work: colour maps, resampling a grid of cell colours to an image, PNG and base64.
+//! Pixel work: colour maps, resampling a grid of cell colours to an image, PNG encoding.
 
 use image::codecs::png::{CompressionType, FilterType, PngEncoder};
 use image::{ExtendedColorType, ImageEncoder};
@@ -13,21 +13,6 @@ pub(crate) fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>>
         .write_image(rgb, width, height, ExtendedColorType::Rgb8)
         .map_err(|e| ReportError::Png(e.to_string()))?;
     Ok(out)
-}
-
-/// Standard base64 (RFC 4648, with padding).
-pub(crate) fn base64(bytes: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        s.push(A[(n >> 18) as usize & 63] as char);
-        s.push(A[(n >> 12) as usize & 63] as char);
-        s.push(if chunk.len() > 1 { A[(n >> 6) as usize & 63] as char } else { '=' });
-        s.push(if chunk.len() > 2 { A[n as usize & 63] as char } else { '=' });
-    }
-    s
 }
 
 /// Control points of the colour maps, evenly spaced on [0, 1].
@@ -155,22 +140,6 @@ pub(crate) fn resample(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_matches_rfc4648_vectors() {
-        let cases = [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foob", "Zm9vYg=="),
-            ("fooba", "Zm9vYmE="),
-            ("foobar", "Zm9vYmFy"),
-        ];
-        for (i, o) in cases {
-            assert_eq!(base64(i.as_bytes()), o);
-        }
-    }
 
     #[test]
     fn colormap_interpolates_between_control_points() {

@@ -1,15 +1,13 @@
 //! Signals over time: one panel ([`TimePlot`]) or several sharing the time axis
 //! ([`StackedTimePlot`]).
 
-use plotters::coord::Shift;
-use plotters::prelude::*;
-
 use super::axes::{
-    auto_range, build_axes, draw_frame, draw_title, pixel_runs, run_points, svg_lines, usable,
-    y_area_for, AxesSpec, TITLE_H, TOL,
+    auto_range, build_axes, draw_frame, draw_title, pixel_runs, run_points, usable, y_area_for,
+    AxesSpec, TITLE_H, TOL,
 };
 use super::legend::{self, Entry, Key};
-use super::render::{Injector, Render};
+use super::render::Render;
+use super::svg::{Rect, Svg};
 use super::{auto_colors, impl_figure, Series};
 use crate::error::{ReportError, Result};
 use crate::style::{LegendPos, LineStyle, Size};
@@ -160,15 +158,8 @@ impl StackedTimePlot {
 
 const X_AREA: u32 = 56;
 
-/// Draws one panel into `area` (absolute coordinates come from `root`).
-fn draw_panel<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    inj: &mut Injector,
-    area: &DrawingArea<DB, Shift>,
-    p: PanelRef<'_>,
-    x: (f64, f64),
-    x_ticks: bool,
-) -> Result<()> {
+/// Draws one panel into `area`.
+fn draw_panel(svg: &mut Svg, area: Rect, p: PanelRef<'_>, x: (f64, f64), x_ticks: bool) {
     let y = panel_y_range(&p, x);
     let styles = auto_colors(p.series);
     let entries: Vec<Entry> = p
@@ -179,7 +170,8 @@ fn draw_panel<DB: DrawingBackend>(
         .map(|(s, st)| Entry { label: s.label.clone(), key: Key::Line(*st) })
         .collect();
     let lbox = legend::box_size(&entries);
-    let right = if p.legend == LegendPos::Right && !entries.is_empty() { lbox.0 + 24 } else { 24 };
+    let right =
+        if p.legend == LegendPos::Right && !entries.is_empty() { lbox.0 as u32 + 24 } else { 24 };
     let spec = AxesSpec {
         x_label: p.x_label,
         y_label: p.y_label,
@@ -191,34 +183,30 @@ fn draw_panel<DB: DrawingBackend>(
         right,
         ..AxesSpec::default()
     };
-    let map = build_axes(area, &spec)?;
-    let mut lines = String::new();
+    let map = build_axes(svg, area, &spec);
     for (v, st) in p.hlines {
-        let runs = pixel_runs(&[x.0, x.1], &[*v, *v], &map, TOL);
-        lines.push_str(&svg_lines(&runs, st));
+        svg.lines(&pixel_runs(&[x.0, x.1], &[*v, *v], &map, TOL), st);
     }
     let mut all_pts = Vec::new();
     for (s, st) in p.series.iter().zip(&styles) {
         let runs = pixel_runs(&s.xs, &s.ys, &map, TOL);
-        lines.push_str(&svg_lines(&runs, st));
+        svg.lines(&runs, st);
         if p.legend == LegendPos::Auto {
             all_pts.extend(run_points(&runs));
         }
     }
-    inj.place(root, lines)?;
-    draw_frame(root, &map)?;
+    draw_frame(svg, &map);
     match p.legend {
         LegendPos::Hidden => {}
         LegendPos::Right => {
-            let (_, t, r, _) = map.rect();
-            legend::draw(root, inj, &entries, (r + 12, t), false)?;
+            let r = map.rect();
+            legend::draw(svg, &entries, (r.right() + 12.0, r.y), false);
         }
         pos => {
             let at = legend::inside_corner(pos, &map, lbox, &all_pts);
-            legend::draw(root, inj, &entries, at, true)?;
+            legend::draw(svg, &entries, at, true);
         }
     }
-    Ok(())
 }
 
 /// The value range of a panel: as given, or the data within the time range plus 8 %.
@@ -255,15 +243,11 @@ impl Render for TimePlot {
         self.size
     }
 
-    fn render<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        inj: &mut Injector,
-    ) -> Result<()> {
+    fn render(&self, svg: &mut Svg, area: Rect) -> Result<()> {
         for s in &self.series {
             s.validate()?;
         }
-        let area = draw_title(root, &self.title)?;
+        let area = draw_title(svg, area, &self.title);
         let x = time_range(self.series.iter(), self.x_range);
         let mut p = PanelRef {
             y_area: 0,
@@ -275,8 +259,23 @@ impl Render for TimePlot {
             legend: self.legend,
         };
         p.y_area = y_area_for(panel_y_range(&p, x), 7, 0);
-        draw_panel(root, inj, &area, p, x, true)?;
+        draw_panel(svg, area, p, x, true);
         Ok(())
+    }
+}
+
+impl StackedTimePlot {
+    /// The distinct series labels of all panels, in order of first use, with their strokes.
+    fn shared_entries(&self) -> Vec<Entry> {
+        let mut entries: Vec<Entry> = Vec::new();
+        for p in &self.panels {
+            for (s, st) in p.series.iter().zip(auto_colors(&p.series)) {
+                if !s.label.is_empty() && !entries.iter().any(|e| e.label == s.label) {
+                    entries.push(Entry { label: s.label.clone(), key: Key::Line(st) });
+                }
+            }
+        }
+        entries
     }
 }
 
@@ -296,32 +295,19 @@ impl Render for StackedTimePlot {
         })
     }
 
-    fn render<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        inj: &mut Injector,
-    ) -> Result<()> {
+    fn render(&self, svg: &mut Svg, area: Rect) -> Result<()> {
         if self.panels.is_empty() {
             return Err(ReportError::InvalidInput("stacked plot has no panels".into()));
         }
         for s in self.panels.iter().flat_map(|p| p.series.iter()) {
             s.validate()?;
         }
-        let mut area = draw_title(root, &self.title)?;
+        let mut area = draw_title(svg, area, &self.title);
         if self.shared_legend {
-            let mut entries: Vec<Entry> = Vec::new();
-            for p in &self.panels {
-                for (s, st) in p.series.iter().zip(auto_colors(&p.series)) {
-                    if !s.label.is_empty() && !entries.iter().any(|e| e.label == s.label) {
-                        entries.push(Entry { label: s.label.clone(), key: Key::Line(st) });
-                    }
-                }
-            }
+            let entries = self.shared_entries();
             if !entries.is_empty() {
-                let (x0, y0) = area.get_base_pixel();
-                let (w, _) = area.dim_in_pixel();
-                legend::draw_row(root, inj, &entries, (x0 + w as i32 / 2, y0))?;
-                area = area.split_vertically(legend::ROW_BAND_H).1;
+                legend::draw_row(svg, &entries, (area.x + area.w / 2.0, area.y));
+                area = area.split_top(f64::from(legend::ROW_BAND_H)).1;
             }
         }
         let x = time_range(self.panels.iter().flat_map(|p| p.series.iter()), self.x_range);
@@ -340,16 +326,15 @@ impl Render for StackedTimePlot {
             .collect();
         // One label width for all panels keeps their axes aligned.
         let y_area = refs.iter().map(|p| y_area_for(panel_y_range(p, x), 7, 0)).max().unwrap_or(60);
-        let (_, h) = area.dim_in_pixel();
         let n = self.panels.len() as u32;
         // Every panel gets the same plot height; the bottom one also holds the time axis.
-        let each = h.saturating_sub(X_AREA + 12 + 12 * (n - 1)) / n;
+        let each = (area.h as u32).saturating_sub(X_AREA + 12 + 12 * (n - 1)) / n;
         let mut rest = area;
         for (i, p) in refs.iter().enumerate() {
             let last = i + 1 == refs.len();
             let (this, below) =
-                if last { (rest.clone(), rest.clone()) } else { rest.split_vertically(each + 12) };
-            draw_panel(root, inj, &this, PanelRef { y_area, ..*p }, x, last)?;
+                if last { (rest, rest) } else { rest.split_top(f64::from(each + 12)) };
+            draw_panel(svg, this, PanelRef { y_area, ..*p }, x, last);
             rest = below;
         }
         Ok(())

@@ -1,15 +1,12 @@
 //! Paths in the plane with equal axis scales (the paper's Fig. 7).
 
-use plotters::coord::Shift;
-use plotters::prelude::*;
-
 use super::axes::{
     auto_range, build_axes, draw_frame, draw_title, equal_aspect, pixel_runs, plot_area_px,
-    run_points, svg_lines, title_width, usable, y_area_for, AxesSpec, PixelMap, TITLE_H, TITLE_PX,
-    TOL,
+    run_points, title_width, usable, y_area_for, AxesSpec, PixelMap, TITLE_H, TITLE_PX, TOL,
 };
 use super::legend::{self, draw_marker, Entry, Key};
-use super::render::{Injector, Render};
+use super::render::Render;
+use super::svg::{Rect, Svg};
 use super::{auto_colors, impl_figure, PointMark, Series};
 use crate::error::Result;
 use crate::style::{palette, LegendPos, LineStyle, Marker, Size};
@@ -168,13 +165,13 @@ impl XyPlot {
         if legend::fewest_covered(&map, size, &pts) == 0 {
             return (x, y);
         }
-        let extra = f64::from(size.1 + 24) / f64::from(ph.max(1)) * (y.1 - y.0);
+        let extra = (size.1 + 24.0) / f64::from(ph.max(1)) * (y.1 - y.0);
         fit(dx, (dy.0, dy.1.max(y.1) + extra))
     }
 
     fn right_margin(&self, entries: &[Entry]) -> u32 {
         if self.legend == LegendPos::Right && !entries.is_empty() {
-            legend::box_size(entries).0 + 24
+            legend::box_size(entries).0 as u32 + 24
         } else {
             24
         }
@@ -195,54 +192,47 @@ impl Render for XyPlot {
         let title_h = if self.title.is_empty() { 8 } else { TITLE_H };
         let (_, ph) = plot_area_px(1000, height - title_h, &spec);
         let pw = f64::from(ph) * (x1 - x0) / (y1 - y0);
-        let title_w = title_width(&self.title, TITLE_PX) + 40;
+        let title_w = title_width(&self.title, TITLE_PX) as u32 + 40;
         let width =
             (pw.round() as u32 + spec.y_area + spec.right + 8).max(title_w).clamp(520, 1000);
         Size::new(width, height)
     }
 
-    fn render<DB: DrawingBackend>(
-        &self,
-        root: &DrawingArea<DB, Shift>,
-        inj: &mut Injector,
-    ) -> Result<()> {
+    fn render(&self, svg: &mut Svg, area: Rect) -> Result<()> {
         for s in &self.series {
             s.validate()?;
         }
-        let area = draw_title(root, &self.title)?;
+        let area = draw_title(svg, area, &self.title);
         let styles = auto_colors(&self.series);
         let entries = self.legend_entries(&styles);
         let mut spec = self.spec();
         spec.right = self.right_margin(&entries);
-        let (w, h) = area.dim_in_pixel();
-        let (pw, ph) = plot_area_px(w, h, &spec);
+        let (pw, ph) = plot_area_px(area.w as u32, area.h as u32, &spec);
         (spec.x, spec.y) = self.ranges(pw, ph, &entries);
-        let map = build_axes(&area, &spec)?;
+        let map = build_axes(svg, area, &spec);
         let mut all_pts = Vec::new();
-        let mut lines = String::new();
         for (s, st) in self.series.iter().zip(&styles) {
             let runs = pixel_runs(&s.xs, &s.ys, &map, TOL);
-            lines.push_str(&svg_lines(&runs, st));
+            svg.lines(&runs, st);
             all_pts.extend(run_points(&runs));
         }
-        inj.place(root, lines)?;
         for p in &self.points {
             if p.pos[0].is_finite() && p.pos[1].is_finite() {
-                let (px, py) = map.map(p.pos[0], p.pos[1]);
-                all_pts.push((px, py));
-                draw_marker(root, (px.round() as i32, py.round() as i32), &p.marker)?;
+                let c = map.map(p.pos[0], p.pos[1]);
+                all_pts.push(c);
+                draw_marker(svg, c, &p.marker);
             }
         }
-        draw_frame(root, &map)?;
+        draw_frame(svg, &map);
         match self.legend {
             LegendPos::Hidden => {}
             LegendPos::Right => {
-                let (_, t, r, _) = map.rect();
-                legend::draw(root, inj, &entries, (r + 12, t), false)?;
+                let r = map.rect();
+                legend::draw(svg, &entries, (r.right() + 12.0, r.y), false);
             }
             pos => {
                 let at = legend::inside_corner(pos, &map, legend::box_size(&entries), &all_pts);
-                legend::draw(root, inj, &entries, at, true)?;
+                legend::draw(svg, &entries, at, true);
             }
         }
         Ok(())
