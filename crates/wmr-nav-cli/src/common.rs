@@ -141,6 +141,13 @@ pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> 
     Ok(())
 }
 
+/// Writes a run's log as CSV (header [`wmr_nav::sim::Log::header`], one row per controller
+/// sample) with the report crate's CSV writer, atomically.
+pub fn write_log(path: &std::path::Path, log: &wmr_nav::sim::Log) -> anyhow::Result<()> {
+    wmr_nav_report::write_csv(path, log.header(), log.rows())?;
+    Ok(())
+}
+
 /// The tracking configuration from the `[robot]`, `[kinematic]`, `[inverse_dynamics]`, `[tsk]`,
 /// `[sim]` and `[scenario]` tables, validated.
 pub fn track_config(cfg: &crate::config::ConfigFile) -> anyhow::Result<wmr_nav::sim::TrackConfig> {

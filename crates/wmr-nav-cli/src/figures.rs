@@ -247,9 +247,7 @@ pub fn mission_outputs(
     summary: &serde_json::Value,
     _cfg: &crate::config::ConfigFile,
 ) -> anyhow::Result<()> {
-    let mut csv = Vec::new();
-    r.log.write_csv(&mut csv)?;
-    crate::common::write_atomic(&dir.join("log.csv"), &csv)?;
+    crate::common::write_log(&dir.join("log.csv"), &r.log)?;
     let json = serde_json::to_string_pretty(summary)?;
     crate::common::write_atomic(&dir.join("summary.json"), json.as_bytes())?;
     let runs = [(r.log.controller.as_str(), &r.log)];

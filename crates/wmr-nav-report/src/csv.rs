@@ -1,4 +1,6 @@
-//! CSV logs: numeric rows or named columns, written atomically.
+//! CSV logs: numeric rows or named columns, written atomically. Every CSV file wmr-nav writes
+//! (run logs, planned paths, tables) goes through [`write_csv`] or [`Table`], so all of them share
+//! one number format.
 //!
 //! # Number format
 //! Every value is written so that parsing it back with `str::parse::<f64>` gives the same `f64`
@@ -40,7 +42,8 @@ pub fn format_f64(v: f64) -> String {
 /// Encodes a header and rows as CSV text in memory.
 fn encode<I>(header: &[&str], rows: I) -> Result<Vec<u8>>
 where
-    I: IntoIterator<Item = Vec<f64>>,
+    I: IntoIterator,
+    I::Item: AsRef<[f64]>,
 {
     if header.is_empty() {
         return Err(ReportError::InvalidInput("CSV header has no columns".into()));
@@ -48,6 +51,7 @@ where
     let mut w = ::csv::Writer::from_writer(Vec::new());
     w.write_record(header).map_err(|e| ReportError::Csv(e.to_string()))?;
     for (i, row) in rows.into_iter().enumerate() {
+        let row = row.as_ref();
         if row.len() != header.len() {
             return Err(ReportError::InvalidInput(format!(
                 "CSV row {} has {} values, the header has {} columns",
@@ -62,8 +66,9 @@ where
     w.into_inner().map_err(|e| ReportError::Csv(e.to_string()))
 }
 
-/// Writes a CSV file with the given header and numeric rows, atomically (nothing is written if a
-/// row is malformed). Numbers round-trip exactly, see the module docs.
+/// Writes a CSV file with the given header and numeric rows (`Vec<f64>`, `[f64; N]`, slices),
+/// atomically (nothing is written if a row is malformed). Numbers round-trip exactly, see the
+/// module docs.
 ///
 /// # Errors
 /// [`ReportError::InvalidInput`] if the header is empty or a row's length differs from the
@@ -79,7 +84,8 @@ where
 /// ```
 pub fn write_csv<I>(path: impl AsRef<Path>, header: &[&str], rows: I) -> Result<()>
 where
-    I: IntoIterator<Item = Vec<f64>>,
+    I: IntoIterator,
+    I::Item: AsRef<[f64]>,
 {
     let bytes = encode(header, rows)?;
     write_file(path, &bytes)
@@ -155,7 +161,8 @@ impl Table {
     pub fn to_csv_bytes(&self) -> Result<Vec<u8>> {
         self.validate()?;
         let header: Vec<&str> = self.columns.iter().map(|c| c.0.as_str()).collect();
-        let rows = (0..self.rows()).map(|r| self.columns.iter().map(|c| c.1[r]).collect());
+        let rows =
+            (0..self.rows()).map(|r| self.columns.iter().map(|c| c.1[r]).collect::<Vec<f64>>());
         encode(&header, rows)
     }
 
@@ -245,6 +252,13 @@ mod tests {
         assert_eq!(text, "t,e_x\n0,1e-7\n0.1,-2.5\n");
         assert_eq!(t.column("e_x"), Some(&[1e-7, -2.5][..]));
         assert_eq!(t.rows(), 2);
+    }
+
+    #[test]
+    fn rows_may_be_arrays_and_non_finite_values_are_spelled_out() {
+        let rows = [[0.5, f64::NAN], [f64::INFINITY, -1e-9]];
+        let text = String::from_utf8(encode(&["t", "b22"], rows).unwrap()).unwrap();
+        assert_eq!(text, "t,b22\n0.5,NaN\ninf,-1e-9\n");
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! | module | offers | paper |
 //! | --- | --- | --- |
 //! | [`atomic`] | [`write_atomic`], [`create_out_dir`]: temp file + fsync + rename | - |
-//! | [`csv`] | [`write_csv`], [`Table`]: numeric CSV that round-trips `f64` | - |
+//! | [`csv`] | [`write_csv`], [`Table`]: the one CSV writer; numbers round-trip `f64`, NaN is `NaN` | - |
 //! | [`plot`] | [`TimePlot`], [`StackedTimePlot`], [`XyPlot`], [`MapPlot`] ([`Figure`]): the crate's own SVG writer, PNG via `resvg` | Figs. 7, 9-10, 14-17 |
 //! | [`html`] | [`Report`]: one self-contained HTML page (inline CSS and SVG) | - |
 //! | [`style`] | colours ([`palette`]), [`LineStyle`], [`Marker`], [`LegendPos`], [`Size`] | - |

@@ -191,9 +191,7 @@ fn log_name(t: &str, s: Scenario, k: ControllerKind) -> String {
 
 fn write_example1(dir: &Path, ex: &Example1) -> anyhow::Result<()> {
     for (t, s, k, log, _) in &ex.runs {
-        let mut csv = Vec::new();
-        log.write_csv(&mut csv)?;
-        common::write_atomic(&dir.join(format!("{}.csv", log_name(t, *s, *k))), &csv)?;
+        common::write_log(&dir.join(format!("{}.csv", log_name(t, *s, *k))), log)?;
     }
     for t in TRAJECTORIES {
         for s in SCENARIOS {
@@ -241,9 +239,7 @@ fn select<'a>(ex: &'a Example1, t: &str, s: Scenario) -> Vec<(&'static str, &'a 
 
 fn write_example2(dir: &Path, ex: &Example2) -> anyhow::Result<()> {
     for (k, r) in &ex.results {
-        let mut csv = Vec::new();
-        r.log.write_csv(&mut csv)?;
-        common::write_atomic(&dir.join(format!("log_{}.csv", k.name())), &csv)?;
+        common::write_log(&dir.join(format!("log_{}.csv", k.name())), &r.log)?;
     }
     if let Some((_, r)) = ex.results.iter().find(|(k, _)| *k == ControllerKind::Tsk) {
         figures::save(

@@ -189,17 +189,18 @@ fn write_outputs(
 ) -> anyhow::Result<()> {
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create output folder {}", dir.display()))?;
-    let mut csv = String::from(match frame {
-        Frame::Cell => "col,row,x,y\n",
-        Frame::World => "x,y,col,row\n",
-    });
-    for (c, p) in cells.iter().zip(pts) {
+    let header = match frame {
+        Frame::Cell => ["col", "row", "x", "y"],
+        Frame::World => ["x", "y", "col", "row"],
+    };
+    let rows = cells.iter().zip(pts).map(|(c, p)| {
+        let (col, row) = (f64::from(c.col), f64::from(c.row));
         let w = grid.cell_to_world(*c);
         match frame {
-            Frame::Cell => csv.push_str(&format!("{},{},{},{}\n", c.col, c.row, w[0], w[1])),
-            Frame::World => csv.push_str(&format!("{},{},{},{}\n", p[0], p[1], c.col, c.row)),
+            Frame::Cell => [col, row, w[0], w[1]],
+            Frame::World => [p[0], p[1], col, row],
         }
-    }
-    common::write_atomic(&dir.join("path.csv"), csv.as_bytes())?;
+    });
+    wmr_nav_report::write_csv(dir.join("path.csv"), &header, rows)?;
     crate::figures::plan_figures(dir, grid, layer, cells)
 }

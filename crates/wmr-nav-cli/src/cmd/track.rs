@@ -85,9 +85,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let summary = summary_json(&log, &m, cfg.sim.seed);
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        let mut csv = Vec::with_capacity(log.records.len() * 300);
-        log.write_csv(&mut csv)?;
-        crate::common::write_atomic(&dir.join("log.csv"), &csv)?;
+        crate::common::write_log(&dir.join("log.csv"), &log)?;
         crate::common::write_atomic(
             &dir.join("summary.json"),
             serde_json::to_string_pretty(&summary)?.as_bytes(),

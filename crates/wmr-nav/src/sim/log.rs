@@ -1,8 +1,6 @@
 //! The record of a run: one [`SampleRecord`] per controller sample, with named columns for CSV
 //! logs and plots.
 
-use std::io::Write;
-
 /// Everything known at one controller sample (time t_k): reference, ground truth, odometry,
 /// errors, commands, disturbance, plant parameters, adaptive estimates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -169,27 +167,36 @@ impl Log {
         Some(self.records.iter().map(|r| r.values()[i]).collect())
     }
 
-    /// Writes the log as CSV: a header of [`SampleRecord::COLUMNS`], one row per sample; absent
-    /// values (adaptive estimates of non-adaptive controllers) are empty fields.
-    ///
-    /// # Errors
-    /// Any write error.
-    pub fn write_csv<W: Write>(&self, mut w: W) -> std::io::Result<()> {
-        writeln!(w, "{}", SampleRecord::COLUMNS.join(","))?;
-        let mut line = String::with_capacity(512);
-        for r in &self.records {
-            line.clear();
-            for (i, v) in r.values().iter().enumerate() {
-                if i > 0 {
-                    line.push(',');
-                }
-                if v.is_finite() {
-                    use std::fmt::Write as _;
-                    let _ = write!(line, "{v}");
-                }
-            }
-            writeln!(w, "{line}")?;
-        }
-        Ok(())
+    /// The names of the columns of [`Log::rows`], i.e. [`SampleRecord::COLUMNS`] (a CSV header).
+    pub fn header(&self) -> &'static [&'static str] {
+        &SampleRecord::COLUMNS
+    }
+
+    /// One row of values per sample, in the order of [`Log::header`] (see
+    /// [`SampleRecord::values`]; absent values are NaN). Writing them out (CSV) is left to the
+    /// caller.
+    pub fn rows(&self) -> impl Iterator<Item = [f64; 39]> + '_ {
+        self.records.iter().map(SampleRecord::values)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_follow_the_header() {
+        let mut log = Log::default();
+        log.records.push(SampleRecord { t: 0.5, ..SampleRecord::default() });
+        let adaptive = Some([1.0; 8]);
+        log.records.push(SampleRecord { t: 0.6, adaptive, ..SampleRecord::default() });
+        let rows: Vec<[f64; 39]> = log.rows().collect();
+        assert_eq!(rows.len(), 2);
+        assert_eq!(log.header().len(), rows[0].len());
+        let col = |name: &str| log.header().iter().position(|c| *c == name).unwrap();
+        assert_eq!(rows[1][col("t")], 0.6);
+        assert!(rows[0][col("b22")].is_nan());
+        assert_eq!(rows[1][col("b22")], 1.0);
+        assert_eq!(log.column("t"), Some(vec![0.5, 0.6]));
     }
 }
