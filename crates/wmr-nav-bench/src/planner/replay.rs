@@ -1,0 +1,142 @@
+//! A replanning run: the robot moves one cell at a time along D* Lite's current path and senses
+//! the true map within [`SENSE_RADIUS`] cells; after every sensed change D* Lite replans
+//! incrementally (`move_start`, `update_cells`, `compute`) and, if asked, A* replans from scratch
+//! on the same knowledge as the oracle. The run's events (where the robot was, what it found
+//! blocked) are what the external peer replays.
+
+use crate::stats::same_cost;
+use std::time::Instant;
+use wmr_nav::cost::{CostMap, LETHAL};
+use wmr_nav::plan::{astar, DStarLite};
+
+/// Sensor range, cells (Euclidean).
+pub(crate) const SENSE_RADIUS: i64 = 10;
+
+/// A replan event: the robot's cell and the cells newly found blocked there.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Event {
+    pub(crate) robot: usize,
+    pub(crate) blocked: Vec<usize>,
+}
+
+/// What a run did.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Replay {
+    pub(crate) steps: usize,
+    pub(crate) replans: usize,
+    pub(crate) reached: bool,
+    pub(crate) dstar_s: f64,
+    pub(crate) astar_s: f64,
+    pub(crate) dstar_exp: u64,
+    pub(crate) astar_exp: u64,
+    /// Plans where D* Lite's and A*'s costs disagree.
+    pub(crate) disagreements: usize,
+    /// One per plan.
+    pub(crate) events: Vec<Event>,
+    /// D* Lite's cost of each plan, `None` where it found no path.
+    pub(crate) costs: Vec<Option<f64>>,
+}
+
+/// The cells within [`SENSE_RADIUS`] of the robot where the truth differs from the knowledge.
+fn sense(truth: &CostMap, known: &CostMap, robot: usize, offsets: &[(i64, i64)]) -> Vec<usize> {
+    let (x, y) = truth.coords(robot);
+    let (w, h) = (truth.width() as i64, truth.height() as i64);
+    let mut out = Vec::new();
+    for &(dx, dy) in offsets {
+        let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+        if nx >= 0 && ny >= 0 && nx < w && ny < h {
+            let i = truth.index(nx as usize, ny as usize);
+            if truth.level(i) != known.level(i) {
+                out.push(i);
+            }
+        }
+    }
+    out
+}
+
+fn sense_offsets() -> Vec<(i64, i64)> {
+    let r = SENSE_RADIUS;
+    let mut v = Vec::new();
+    for dy in -r..=r {
+        for dx in -r..=r {
+            if dx * dx + dy * dy <= r * r {
+                v.push((dx, dy));
+            }
+        }
+    }
+    v
+}
+
+/// One run from `s` to `g` on `truth`, starting from the knowledge `known`: D* Lite drives; with
+/// `with_astar`, A* replans from scratch on the same knowledge after every change.
+pub(crate) fn replay(
+    truth: &CostMap,
+    known: CostMap,
+    s: usize,
+    g: usize,
+    with_astar: bool,
+) -> Replay {
+    let offsets = sense_offsets();
+    let mut res = Replay::default();
+    let mut planner = DStarLite::new(known, s, g).expect("scenario on the map");
+    let mut robot = s;
+    let limit = 20 * truth.len() + 100;
+    let mut path: Vec<usize> = Vec::new();
+    let mut at = 0usize;
+    loop {
+        let blocked = sense(truth, planner.costs(), robot, &offsets);
+        if res.events.is_empty() || !blocked.is_empty() {
+            let changes: Vec<(usize, u8)> = blocked.iter().map(|&i| (i, truth.level(i))).collect();
+            replan(&mut planner, &mut res, robot, g, &changes, with_astar);
+            match planner.path() {
+                Some(p) => {
+                    path = p;
+                    at = 0;
+                }
+                None => break,
+            }
+        }
+        if robot == g || res.steps >= limit {
+            break;
+        }
+        at += 1;
+        robot = path[at];
+        res.steps += 1;
+    }
+    res.reached = robot == g;
+    res
+}
+
+/// One plan of a run: D* Lite's incremental replan (timed), the A* oracle (timed), the event.
+fn replan(
+    planner: &mut DStarLite,
+    res: &mut Replay,
+    robot: usize,
+    g: usize,
+    changes: &[(usize, u8)],
+    with_astar: bool,
+) {
+    let before = *planner.stats();
+    let t = Instant::now();
+    planner.move_start(robot).expect("on the map");
+    planner.update_cells(changes).expect("on the map");
+    let found = planner.compute();
+    res.dstar_s += t.elapsed().as_secs_f64();
+    res.dstar_exp += planner.stats().expansions - before.expansions;
+    res.replans += 1;
+    let d_cost = found.then(|| planner.cost());
+    if with_astar {
+        let t = Instant::now();
+        let a = astar(planner.costs(), robot, g).expect("on the map");
+        res.astar_s += t.elapsed().as_secs_f64();
+        res.astar_exp += a.expansions;
+        if !same_cost(d_cost, a.found.as_ref().map(|(_, c)| *c)) {
+            res.disagreements += 1;
+        }
+    }
+    res.costs.push(d_cost);
+    res.events.push(Event {
+        robot,
+        blocked: changes.iter().filter(|c| c.1 == LETHAL).map(|c| c.0).collect(),
+    });
+}
