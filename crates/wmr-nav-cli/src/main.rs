@@ -1,7 +1,6 @@
 //! `wmr-nav`: the command-line tool. Thin: parses arguments, loads the configuration, calls the
 //! libraries, maps errors to exit codes (0 success, 1 ran but did not succeed, 2 bad input).
 
-mod alloc_count;
 mod cmd;
 mod common;
 mod config;
@@ -10,8 +9,10 @@ mod figures;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+/// The planner benchmark's memory measurement needs to see every allocation; the allocator counts
+/// only inside `wmr_nav_bench::alloc::measure` and is the system allocator everywhere else.
 #[global_allocator]
-static ALLOC: alloc_count::CountingAlloc = alloc_count::CountingAlloc;
+static ALLOC: wmr_nav_bench::alloc::CountingAlloc = wmr_nav_bench::alloc::CountingAlloc;
 
 /// Indoor navigation for wheeled mobile robots: improved D* Lite planning, trajectory generation
 /// and adaptive TSK fuzzy tracking control (Li et al. 2016).

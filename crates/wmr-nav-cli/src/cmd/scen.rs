@@ -5,15 +5,16 @@
 //! means "no path exists" and matches only if none is found. Exit 0 only if all match.
 
 use crate::common::GlobalArgs;
-use anyhow::{bail, Context};
+use anyhow::Context;
 use rayon::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 use wmr_nav::cost::CostMap;
 use wmr_nav::map::movingai::{self, Scenario};
-use wmr_nav::map::{Occupancy, OccupancyGrid};
 use wmr_nav::plan::{astar, DStarLite};
+// The match rule, uniform costs and the on-map check are shared with the planner benchmark.
+use wmr_nav_bench::movingai::{check_scenarios, matches, uniform_costs};
 
 /// Which planner solves the scenarios.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -36,36 +37,6 @@ pub struct Args {
     pub algo: Algo,
 }
 
-/// The match rule of the command-line contract.
-pub fn matches(optimal: f64, found: Option<f64>) -> bool {
-    match found {
-        None => optimal < 0.0,
-        Some(c) => optimal >= 0.0 && (c - optimal).abs() <= 1e-4 * optimal.max(1.0),
-    }
-}
-
-/// Uniform octile costs on a grid: every cell that is not free is blocked.
-pub fn uniform_costs(grid: &OccupancyGrid) -> CostMap {
-    let blocked: Vec<bool> = grid.cells().iter().map(|c| *c != Occupancy::Free).collect();
-    CostMap::from_blocked(grid.width(), grid.height(), &blocked)
-}
-
-/// The third-party data folder: `WMR_NAV_DATA`, else `../shared/data` beside the workspace this
-/// binary was built from, else the first `shared/data` found walking up from the current
-/// directory.
-pub fn data_dir() -> Option<PathBuf> {
-    if let Some(d) = std::env::var_os("WMR_NAV_DATA") {
-        return Some(PathBuf::from(d));
-    }
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let beside = root.join("../shared/data");
-    if beside.is_dir() {
-        return Some(beside);
-    }
-    let cwd = std::env::current_dir().ok()?;
-    cwd.ancestors().map(|a| a.join("shared/data")).find(|d| d.is_dir())
-}
-
 /// Result of one scenario.
 #[derive(Debug, Clone, Copy)]
 pub struct Solved {
@@ -73,26 +44,6 @@ pub struct Solved {
     pub found: Option<f64>,
     /// Nodes expanded.
     pub expansions: u64,
-}
-
-/// Checks that every scenario's start and goal lie on the map.
-///
-/// # Errors
-/// A start or goal off the map.
-pub fn check_scenarios(grid: &OccupancyGrid, scens: &[Scenario]) -> anyhow::Result<()> {
-    for s in scens {
-        for (what, (x, y)) in [("start", s.start), ("goal", s.goal)] {
-            if x >= grid.width() || y >= grid.height() {
-                bail!(
-                    "scenario line {}: {what} ({x}, {y}) is off the {} x {} map",
-                    s.line,
-                    grid.width(),
-                    grid.height()
-                );
-            }
-        }
-    }
-    Ok(())
 }
 
 /// Solves the scenarios (in parallel) with the chosen planner.
@@ -212,19 +163,4 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         }
     }
     Ok(if mismatched.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(1) })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn match_rule() {
-        assert!(matches(-1.0, None));
-        assert!(!matches(-1.0, Some(3.0)));
-        assert!(!matches(3.0, None));
-        assert!(matches(1000.0, Some(1000.05)));
-        assert!(!matches(1000.0, Some(1000.2)));
-        assert!(matches(0.5, Some(0.5 + 0.9e-4)));
-    }
 }

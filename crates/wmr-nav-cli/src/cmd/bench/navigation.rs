@@ -1,14 +1,15 @@
 //! `wmr-nav bench navigation`: Example 2 on the built-in floor and on the real building maps of
 //! the data folder, each with an obstacle closing a corridor of the first plan: goal reached,
-//! collisions, replans, distance, time and planning cost per map and controller.
+//! collisions, replans, distance, time and planning cost per map and controller. The missions
+//! are built here and run by `wmr_nav_bench::navigation`.
 
 use crate::common::GlobalArgs;
 use crate::config::ConfigFile;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use wmr_nav::control::ControllerKind;
 use wmr_nav::mission::Mission;
+use wmr_nav_bench::navigation::Progress;
 
 /// Options of `wmr-nav bench navigation`.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -18,7 +19,7 @@ pub struct Args {}
 fn maps() -> Vec<(String, crate::common::MapArgs)> {
     let mut out =
         vec![(wmr_nav::map::floor::FLOOR_SPEC.to_string(), crate::common::MapArgs::default())];
-    if let Some(d) = crate::cmd::scen::data_dir().filter(|d| d.join("ros-maps").is_dir()) {
+    if let Some(d) = wmr_nav_bench::data_dir().filter(|d| d.join("ros-maps").is_dir()) {
         let ros = d.join("ros-maps");
         for name in ["willow-2010-02-18-0.10.yaml", "willow-full.yaml", "basement_hallways_5cm.yml"]
         {
@@ -66,8 +67,6 @@ pub fn missions(g: &GlobalArgs, cfg: &ConfigFile) -> anyhow::Result<Vec<(String,
 /// Runs the benchmark.
 pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
     let cfg = ConfigFile::load(g.config.as_deref())?;
-    let mut rows = Vec::new();
-    let mut all_ok = true;
     if !g.json {
         println!(
             "{:<30} {:<17} {:>7} {:>10} {:>8} {:>9} {:>7} {:>10} {:>10}  reason",
@@ -82,55 +81,34 @@ pub fn run(g: &GlobalArgs, _a: Args) -> anyhow::Result<ExitCode> {
             "plan ms"
         );
     }
-    for (name, mission, setup_ms) in missions(g, &cfg)? {
-        for kind in ControllerKind::ALL {
-            let mut m = mission.clone();
-            m.params.controller = kind;
-            eprintln!("bench navigation: {name} / {}", kind.name());
-            let t = Instant::now();
-            let r = wmr_nav::mission::run(&m, |_| {})?;
-            let wall = t.elapsed().as_secs_f64();
-            let ok = r.reached_goal
-                && r.collisions == 0
-                && r.replans >= 1
-                && r.final_goal_distance_m <= 0.2;
-            if kind == ControllerKind::Tsk {
-                all_ok &= ok;
-            }
-            let plan_ms = r.planning_ms.iter().sum::<f64>();
-            if !g.json {
-                println!(
-                    "{:<30} {:<17} {:>7} {:>10} {:>8} {:>7.1} m {:>5.0} s {:>8.3} m {:>10.1}  {}",
-                    name,
-                    kind.name(),
-                    if r.reached_goal { "yes" } else { "no" },
-                    r.collisions,
-                    r.replans,
-                    r.distance_m,
-                    r.time_s,
-                    r.metrics.rms_position_error_m,
-                    plan_ms,
-                    r.reason
-                );
-            }
-            rows.push(serde_json::json!({
-                "map": name, "controller": kind.name(), "reached_goal": r.reached_goal,
-                "collisions": r.collisions, "replans": r.replans, "distance_m": r.distance_m,
-                "time_s": r.time_s, "final_goal_distance_m": r.final_goal_distance_m,
-                "rms_position_error_m": r.metrics.rms_position_error_m,
-                "planning_ms_total": plan_ms, "planning_ms_max": r.planning_ms.iter().cloned().fold(0.0, f64::max),
-                "setup_ms": setup_ms, "wall_s": wall, "sim_speedup": r.time_s / wall.max(1e-9),
-                "meets_goal": ok,
-            }));
+    let missions = missions(g, &cfg)?;
+    let report = wmr_nav_bench::navigation::run(&missions, &mut |p| match p {
+        Progress::Start { map, controller } => {
+            eprintln!("bench navigation: {map} / {}", controller.name());
         }
-    }
+        Progress::Done(r) if !g.json => println!(
+            "{:<30} {:<17} {:>7} {:>10} {:>8} {:>7.1} m {:>5.0} s {:>8.3} m {:>10.1}  {}",
+            r.map,
+            r.controller.name(),
+            if r.reached_goal { "yes" } else { "no" },
+            r.collisions,
+            r.replans,
+            r.distance_m,
+            r.time_s,
+            r.rms_position_error_m,
+            r.planning_ms_total,
+            r.reason
+        ),
+        _ => {}
+    })?;
     if g.json {
-        println!("{}", serde_json::json!({ "rows": rows, "all_tsk_runs_meet_goal": all_ok }));
+        println!("{}", serde_json::to_string(&report)?);
     } else {
         println!(
-            "\ngoal (TSK): reached within 0.2 m, no collision, at least one replan: {}",
-            if all_ok { "met on every map" } else { "NOT met on every map" }
+            "\ngoal (TSK): reached within {} m, no collision, at least one replan: {}",
+            wmr_nav_bench::navigation::GOAL_DISTANCE_MAX_M,
+            if report.all_tsk_runs_meet_goal { "met on every map" } else { "NOT met on every map" }
         );
     }
-    Ok(if all_ok { ExitCode::SUCCESS } else { ExitCode::from(1) })
+    Ok(if report.all_tsk_runs_meet_goal { ExitCode::SUCCESS } else { ExitCode::from(1) })
 }
