@@ -19,6 +19,15 @@ macro_rules! out {
     }};
 }
 
+/// A line on stdout from a progress callback, which cannot return an error: a failed write is
+/// dropped here, and the command's next [`outln!`] reports it.
+macro_rules! progress_ln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
 /// True if the error is a write to a closed pipe (the reader of stdout went away).
 pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
     e.chain().any(|c| {
