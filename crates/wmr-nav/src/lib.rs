@@ -4,6 +4,34 @@
 //! Algorithm for Indoor Path Planning and Trajectory-Tracking Control of Wheeled Mobile Robot*,
 //! Int. J. Fuzzy Syst. 18 (2016).
 //!
+//! The whole mission of the paper's Example 2, from a configuration and a map, stepped one
+//! controller period at a time and observed through its events:
+//!
+//! ```
+//! use wmr_nav::config::Config;
+//! use wmr_nav::mission::{Event, MissionBuilder, Site};
+//!
+//! let config = Config::default(); // or Config::from_path("wmr-nav.toml")
+//! let mission = MissionBuilder::new(&config, Site::floor()).example2().build()?;
+//! let mut run = mission.start()?;
+//! let mut replans = 0;
+//! while !run.is_finished() {
+//!     for event in run.step()? {
+//!         if let Event::Replanned { .. } = event {
+//!             replans += 1;
+//!         }
+//!     }
+//! }
+//! let result = run.into_result().expect("finished");
+//! assert!(result.reached_goal);
+//! assert_eq!(result.replans, replans);
+//! # Ok::<(), wmr_nav::mission::MissionError>(())
+//! ```
+//!
+//! Planning alone is [`map::load`], [`cost::build`] and [`plan::DStarLite`]; tracking alone is
+//! [`sim::run`] on a [`traj::Trajectory`] such as [`traj::Figure8`]. The examples of the crate
+//! (`examples/`) show both.
+//!
 //! | module | what it holds | paper |
 //! |---|---|---|
 //! | [`config`] | the one typed configuration (every TOML table), its JSON Schema | - |
