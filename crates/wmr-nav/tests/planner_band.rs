@@ -14,8 +14,7 @@ fn plan(mode: CostMode) -> (Vec<usize>, wmr_nav::cost::CostLayer) {
     let s = map.world_to_index(FLOOR_START).unwrap();
     let g = map.world_to_index(FLOOR_GOAL).unwrap();
     let mut p = DStarLite::new(layer.costmap().clone(), s, g).unwrap();
-    assert!(p.compute());
-    (p.path().unwrap(), band)
+    (p.plan().expect("a path").cells, band)
 }
 
 /// Path cells (after the start) whose band level is off-band.

@@ -76,6 +76,7 @@ fn check(p: &mut DStarLite, ctx: &str) -> Option<Vec<usize>> {
             assert!(!found, "{ctx}: D* Lite found a path where A* found none");
             assert!(p.cost().is_infinite());
             assert_eq!(p.path(), None);
+            assert_eq!(p.clone().plan(), None, "{ctx}");
             None
         }
         Some((_, a_cost)) => {
@@ -105,6 +106,9 @@ fn check(p: &mut DStarLite, ctx: &str) -> Option<Vec<usize>> {
             }
             let pc = costs.path_cost(&path).unwrap_or_else(|| panic!("{ctx}: invalid edge"));
             assert!((pc - cost).abs() <= 1e-9 * cost.max(1.0), "{ctx}: path cost {pc} vs {cost}");
+            // One call gives the same plan; with nothing pending it expands nothing.
+            let plan = p.clone().plan().unwrap_or_else(|| panic!("{ctx}: plan() found none"));
+            assert_eq!((&plan.cells, plan.cost, plan.expansions), (&path, cost, 0), "{ctx}");
             Some(path)
         }
     }

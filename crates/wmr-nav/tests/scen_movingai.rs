@@ -53,13 +53,14 @@ fn check_file(dir: &Path, scen: &str, stride: usize, astar_every: usize) -> usiz
             }
             None => planner.insert(DStarLite::new(costs.clone(), st, gl).unwrap()),
         };
-        let found = p.compute().then(|| p.cost());
+        let plan = p.plan();
         let ctx = format!("{scen} line {}", s.line);
         if s.expects_no_path() {
-            assert_eq!(found, None, "{ctx}: expected no path");
+            assert_eq!(plan, None, "{ctx}: expected no path");
             continue;
         }
-        let c = found.unwrap_or_else(|| panic!("{ctx}: no path, expected {}", s.optimal));
+        let Some(plan) = plan else { panic!("{ctx}: no path, expected {}", s.optimal) };
+        let c = plan.cost;
         // The command-line contract's rule ...
         assert!((c - s.optimal).abs() <= 1e-4 * s.optimal.max(1.0), "{ctx}: {c} vs {}", s.optimal);
         // ... and the stricter one the printing allows (see the data's SOURCES notes).
@@ -69,8 +70,7 @@ fn check_file(dir: &Path, scen: &str, stride: usize, astar_every: usize) -> usiz
             s.optimal,
             s.printed_tolerance()
         );
-        let path = p.path().unwrap();
-        let pc = p.costs().path_cost(&path).unwrap();
+        let pc = p.costs().path_cost(&plan.cells).unwrap();
         assert!((pc - c).abs() <= 1e-9 * c.max(1.0), "{ctx}: path cost {pc} vs {c}");
         if k % astar_every.max(1) == 0 {
             let a = astar(&costs, st, gl).unwrap().cost();

@@ -87,8 +87,10 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let (path, cost, expansions) = match a.algo {
         Algo::DstarLite => {
             let mut p = DStarLite::new(layer.costmap().clone(), s, t)?;
-            p.compute();
-            (p.path(), p.cost(), p.stats().expansions)
+            match p.plan() {
+                Some(plan) => (Some(plan.cells), plan.cost, plan.expansions),
+                None => (None, f64::INFINITY, p.stats().expansions),
+            }
         }
         Algo::Astar => {
             let r = astar(layer.costmap(), s, t)?;

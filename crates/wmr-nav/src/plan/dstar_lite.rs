@@ -51,7 +51,7 @@
 //!   wall-clearance costs live in the cost layer).
 
 use super::open_list::{Entry, OpenList};
-use super::{PlanError, PlanStats};
+use super::{Plan, PlanError, PlanStats};
 use crate::cost::{CostMap, LETHAL, SQRT2};
 use std::time::Instant;
 
@@ -385,6 +385,38 @@ impl DStarLite {
         let dt = t0.elapsed();
         self.stats.last_compute = dt;
         self.stats.total_compute += dt;
+    }
+
+    /// Brings the search up to date ([`DStarLite::compute`]) and returns the path with its cost
+    /// and the work this compute did, or `None` if there is no path (or the start or the goal is
+    /// blocked).
+    ///
+    /// ```
+    /// use wmr_nav::cost::{CostMap, LETHAL};
+    /// use wmr_nav::plan::DStarLite;
+    ///
+    /// // 3 x 3 open map from the top-left to the bottom-right corner: one diagonal run.
+    /// let map = CostMap::from_blocked(3, 3, &[false; 9]);
+    /// let mut p = DStarLite::new(map, 0, 8).unwrap();
+    /// let plan = p.plan().expect("a path");
+    /// assert_eq!(plan.cells, vec![0, 4, 8]);
+    /// assert_eq!(plan.cost, 2.0 * std::f64::consts::SQRT_2);
+    /// assert!(plan.expansions > 0);
+    ///
+    /// // Nothing changed: the next plan is the same and costs no expansion.
+    /// assert_eq!(p.plan().map(|q| (q.cells, q.expansions)), Some((plan.cells, 0)));
+    ///
+    /// // Walls around the goal: no path any more.
+    /// p.update_cells(&[(5, LETHAL), (7, LETHAL), (4, LETHAL)]).unwrap();
+    /// assert_eq!(p.plan(), None);
+    /// ```
+    pub fn plan(&mut self) -> Option<Plan> {
+        let before = self.stats.expansions;
+        if !self.compute() {
+            return None;
+        }
+        let cells = self.path()?;
+        Some(Plan { cells, cost: self.cost(), expansions: self.stats.expansions - before })
     }
 
     /// Cost of the current path from the start to the goal (cell lengths), infinite if there is

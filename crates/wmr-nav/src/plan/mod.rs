@@ -1,7 +1,8 @@
 //! Path planning on the cost graph (paper Sect. 4, eq. (34), Steps 1-4).
 //!
 //! - [`dstar_lite`]: the improved D* Lite, a stateful incremental planner (built once, then
-//!   [`DStarLite::move_start`], [`DStarLite::update_cells`], [`DStarLite::compute`]).
+//!   [`DStarLite::move_start`], [`DStarLite::update_cells`], and [`DStarLite::plan`] for the
+//!   [`Plan`], or [`DStarLite::compute`] with [`DStarLite::path`] and [`DStarLite::cost`]).
 //! - [`astar`](mod@astar): a one-shot A* over the same graph, written independently of the D* Lite code:
 //!   the oracle of the tests and the baseline of the benchmarks.
 //!
@@ -33,6 +34,18 @@ pub enum PlanError {
     /// The map has more cells than the planner can index (u32).
     #[error("map of {0} cells is too large for the planner (at most 4294967294 cells)")]
     TooLarge(usize),
+}
+
+/// A path found by [`DStarLite::plan`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// The path from the start to the goal, row-major cell indices, both ends included.
+    pub cells: Vec<usize>,
+    /// Its cost, cell lengths (what [`crate::cost::CostMap::path_cost`] gives for `cells`).
+    pub cost: f64,
+    /// Vertices expanded by the compute that found it (the running totals are in
+    /// [`DStarLite::stats`]).
+    pub expansions: u64,
 }
 
 /// Counters of a [`DStarLite`] planner, cumulative since it was built (or last reset).
