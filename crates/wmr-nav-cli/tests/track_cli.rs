@@ -137,17 +137,21 @@ fn bad_configs_are_bad_input() {
     let cases = [
         ("nottoml.toml", "this is = = not toml", "not valid TOML"),
         ("unknown.toml", "[tsk]\nlambada = 1.0\n", "unknown field"),
-        ("gain.toml", "[kinematic]\na2 = 0.0\n", "a2"),
+        ("gain.toml", "[kinematic]\na2 = 0.0\n", "`kinematic.a2` = 0: must be finite and > 0"),
         ("negative.toml", "[kinematic]\na1 = -3.0\n", "a1"),
-        ("hurwitz.toml", "[tsk]\nlambda = [[-1.0, 0.0], [0.0, 2.0]]\n", "not Hurwitz"),
+        ("hurwitz.toml", "[tsk]\nlambda = [[-1.0, 0.0], [0.0, 2.0]]\n", "`tsk.lambda` = "),
         (
             "idhurwitz.toml",
             "[inverse_dynamics]\nlambda = [[0.0, 1.0], [-1.0, 0.0]]\n",
-            "not Hurwitz",
+            "`inverse_dynamics.lambda` = [[0.0, 1.0], [-1.0, 0.0]]: must be Hurwitz",
         ),
         ("k.toml", "[robot]\nk = [0.26, 0.25, 0.0, -1.0, 0.0, 1.0]\n", "k4"),
         ("model.toml", "[robot]\nmodel = \"roomba\"\n", "unknown robot model"),
-        ("dt.toml", "[sim]\ndt_plant = 0.003\n", "dt_plant"),
+        (
+            "dt.toml",
+            "[sim]\ndt_plant = 0.003\n",
+            "`sim.dt_plant` = 0.003: must be `sim.dt_control`",
+        ),
     ];
     for (name, text, needle) in cases {
         std::fs::write(dir.path().join(name), text).unwrap();

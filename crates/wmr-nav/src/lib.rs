@@ -17,6 +17,7 @@
 //! | [`metrics`] | tracking-error metrics | Sect. 5 |
 //! | [`geom`] | angles, poses, planar geometry (bottom layer) | |
 //! | [`rng`] | the seeded random generator (bottom layer) | |
+//! | [`param`] | the parameter error every `validate()` returns (bottom layer) | |
 #![deny(missing_docs)]
 
 pub mod control;
@@ -25,6 +26,7 @@ pub mod geom;
 pub mod map;
 pub mod metrics;
 pub mod mission;
+pub mod param;
 pub mod plan;
 pub mod rng;
 pub mod robot;

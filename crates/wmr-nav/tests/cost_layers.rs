@@ -216,9 +216,12 @@ fn bad_parameters_are_typed_errors() {
         CostParams { band_lethal_radius_m: Some(-0.1), ..CostParams::default() },
     ] {
         let e = build(&g, &p, true).unwrap_err();
-        assert!(matches!(e, CostError::InvalidParam { .. }));
+        assert!(matches!(e, CostError::Invalid(_)));
         assert!(!e.to_string().contains('\n'));
     }
+    let p = CostParams { band_min_m: 0.8, band_max_m: 0.4, ..CostParams::default() };
+    let e = build(&g, &p, true).unwrap_err().to_string();
+    assert_eq!(e, "`cost.band_min_m` = 0.8: must be below `cost.band_max_m` (0.4)");
     assert!("Band".parse::<CostMode>().is_ok());
     assert!(matches!("astar".parse::<CostMode>(), Err(CostError::UnknownMode { .. })));
     let toml_mode: CostParams =

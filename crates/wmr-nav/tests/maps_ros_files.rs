@@ -171,6 +171,7 @@ fn malformed_and_truncated_yaml() {
     let e = err("image: [map.pgm\nresolution: 0.5\n", &good_image());
     assert!(matches!(e, MapError::Yaml { .. }), "{e}");
     one_line(&e, &["map.yaml", "invalid YAML"]);
+    assert!(std::error::Error::source(&e).is_some(), "the parser's error is kept");
     // A YAML cut off mid-file loses the fields after the cut.
     let cut = &YAML[..YAML.find("negate").unwrap() + 3];
     let e = err(cut, &good_image());
@@ -294,8 +295,9 @@ fn truncated_and_malformed_images() {
     let full = png(image::GrayImage::from_fn(64, 64, |x, y| image::Luma([(x * y) as u8])).into());
     let y = write_map(&d, &YAML.replace("map.pgm", "map.png"), "map.png", &full[..full.len() / 2]);
     let e = load(&y, &MapParams::default()).unwrap_err();
-    assert!(matches!(e, MapError::Format { .. }), "{e}");
-    one_line(&e, &["map.png", "PNG"]);
+    assert!(matches!(e, MapError::Png { .. }), "{e}");
+    one_line(&e, &["map.png", "bad PNG"]);
+    assert!(std::error::Error::source(&e).is_some(), "the decoder's error is kept");
 }
 
 /// CRC-32 (IEEE) for hand-made PNG chunks.
@@ -348,13 +350,13 @@ fn bad_parameters_and_specs() {
         MapParams { resolution: Some(f64::INFINITY), ..MapParams::default() },
     ] {
         let e = load(&y, &p).unwrap_err();
-        assert!(matches!(e, MapError::InvalidParam { .. }), "{p:?}: {e}");
-        one_line(&e, &["invalid map parameter"]);
+        assert!(matches!(e, MapError::Invalid(_)), "{p:?}: {e}");
+        one_line(&e, &["`map.", ": must be "]);
     }
     // Resampling only coarsens.
     let p = MapParams { cell_size: Some(0.1), ..MapParams::default() };
     let e = load(&y, &p).unwrap_err();
-    one_line(&e, &["cell_size", "finer"]);
+    one_line(&e, &["`map.cell_size` = 0.1: must be no finer than the map's resolution"]);
     for spec in ["map.png", "map", "builtin:castle", "plan.txt"] {
         let e = load(spec, &MapParams::default()).unwrap_err();
         assert!(matches!(e, MapError::UnknownFormat { .. }), "{spec}: {e}");

@@ -4,6 +4,7 @@ use approx::assert_relative_eq;
 use std::f64::consts::PI;
 use wmr_nav::geom::Pose;
 use wmr_nav::map::{Occupancy, OccupancyGrid};
+use wmr_nav::param::InvalidParam;
 use wmr_nav::sense::{RangeSensor, RayEnd, SenseError, SensorKind, SensorParams};
 
 const RES: f64 = 0.1;
@@ -192,17 +193,19 @@ fn beam_endpoints_lie_on_the_obstacle_face() {
 #[test]
 fn bad_parameters_are_typed_errors_and_toml_maps_onto_the_params() {
     for (p, name) in [
-        (SensorParams { range_m: 0.0, ..Default::default() }, "range_m"),
-        (SensorParams { fov_deg: Some(400.0), ..Default::default() }, "fov_deg"),
-        (SensorParams { beams: Some(0), ..Default::default() }, "beams"),
-        (SensorParams { rate_hz: f64::NAN, ..Default::default() }, "rate_hz"),
-        (SensorParams { noise_std_m: -1.0, ..Default::default() }, "noise_std_m"),
+        (SensorParams { range_m: 0.0, ..Default::default() }, "sensor.range_m"),
+        (SensorParams { fov_deg: Some(400.0), ..Default::default() }, "sensor.fov_deg"),
+        (SensorParams { beams: Some(0), ..Default::default() }, "sensor.beams"),
+        (SensorParams { rate_hz: f64::NAN, ..Default::default() }, "sensor.rate_hz"),
+        (SensorParams { noise_std_m: -1.0, ..Default::default() }, "sensor.noise_std_m"),
     ] {
         match RangeSensor::new(p) {
-            Err(SenseError::InvalidParam { name: n, .. }) => assert_eq!(n, name),
+            Err(SenseError::Invalid(InvalidParam { name: n, .. })) => assert_eq!(n, name),
             other => panic!("expected an error for {name}, got {other:?}"),
         }
     }
+    let e = RangeSensor::new(SensorParams { fov_deg: Some(400.0), ..Default::default() });
+    assert_eq!(e.unwrap_err().to_string(), "`sensor.fov_deg` = 400: must be in (0, 360]");
     let p: SensorParams = toml::from_str("kind = \"sonar-ring\"\nrange_m = 3.0").unwrap();
     assert_eq!(p.kind, SensorKind::SonarRing);
     assert_eq!(RangeSensor::new(p).unwrap().bearings().len(), 16);

@@ -3,6 +3,7 @@
 use approx::assert_relative_eq;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, SQRT_2};
 use wmr_nav::map::{Occupancy, OccupancyGrid};
+use wmr_nav::param::{InvalidParam, POSITIVE};
 use wmr_nav::robot::Limits;
 use wmr_nav::traj::path::{from_path, PathError, PathMethod, PathToTrajectoryParams};
 use wmr_nav::traj::Trajectory;
@@ -95,13 +96,12 @@ fn bad_input_is_a_typed_error() {
     );
     assert!(matches!(
         from_path(&[c(0., 0.)], &g, 0.0, &lim, &paper(-1.0)),
-        Err(PathError::InvalidParam { name: "speed_mps", .. })
+        Err(PathError::Invalid(InvalidParam { name: "trajectory.speed_mps", .. }))
     ));
     let bad = Limits { a_max: 0.0, ..lim };
-    assert_eq!(
-        from_path(&[c(0., 0.)], &g, 0.0, &bad, &paper(0.3)),
-        Err(PathError::InvalidLimits("a_max"))
-    );
+    let e = from_path(&[c(0., 0.)], &g, 0.0, &bad, &paper(0.3)).unwrap_err();
+    assert_eq!(e, PathError::Invalid(InvalidParam::new("robot.limits.a_max", 0.0, POSITIVE)));
+    assert_eq!(e.to_string(), "`robot.limits.a_max` = 0: must be finite and > 0");
     assert_eq!(
         from_path(&[c(0., 0.)], &g, f64::NAN, &lim, &paper(0.3)),
         Err(PathError::NonFiniteStart)

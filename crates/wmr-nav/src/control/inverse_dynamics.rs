@@ -10,8 +10,9 @@
 //! Eq. (6); the same Lambda as (19).
 
 use super::dynamic::{Command, CommandLimiter, ControlInput, DynamicController};
-use super::lyapunov::{diag, is_hurwitz, mul_vec, Mat2};
+use super::lyapunov::{diag, is_hurwitz, mul_vec, Mat2, HURWITZ};
 use super::ControlError;
+use crate::param::{require, InvalidParam};
 use crate::robot::{DynParams, Limits};
 use serde::{Deserialize, Serialize};
 
@@ -33,12 +34,10 @@ impl InverseDynamicsParams {
     /// Checks Lambda is Hurwitz.
     ///
     /// # Errors
-    /// [`ControlError::NotHurwitz`].
-    pub fn validate(&self) -> Result<(), ControlError> {
-        if !is_hurwitz(&self.lambda) {
-            return Err(ControlError::NotHurwitz { matrix: self.lambda });
-        }
-        Ok(())
+    /// [`InvalidParam`] for `inverse_dynamics.lambda`.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        let l = &self.lambda;
+        require(is_hurwitz(l), "inverse_dynamics.lambda", format_args!("{l:?}"), HURWITZ)
     }
 }
 
@@ -62,7 +61,7 @@ impl InverseDynamics {
         limits: Limits,
     ) -> Result<Self, ControlError> {
         params.validate()?;
-        model.validate().map_err(|e| ControlError::InvalidModel(e.to_string()))?;
+        model.validate().map_err(ControlError::InvalidModel)?;
         let bound = [4.0 * limits.v_max, 4.0 * limits.omega_max];
         Ok(Self { params, model, limiter: CommandLimiter::new(limits), bound })
     }

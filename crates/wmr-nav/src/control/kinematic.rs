@@ -4,8 +4,8 @@
 //! # References
 //! Li et al. 2016, eqs. (3)-(5), (23)-(27); Kanayama et al. (1990).
 
-use super::ControlError;
 use crate::geom::{wrap_angle, Pose};
+use crate::param::{non_negative, positive, InvalidParam};
 use crate::traj::RefState;
 use serde::{Deserialize, Serialize};
 
@@ -53,23 +53,17 @@ impl Default for KinematicGains {
 }
 
 impl KinematicGains {
-    /// Checks every gain is finite and positive (`rest_speed` may be zero).
+    /// Checks a1, a2, a3 are finite and positive, `rest_speed` and `accel_limit` finite and
+    /// non-negative.
     ///
     /// # Errors
-    /// [`ControlError::InvalidGain`] naming the first offending gain.
-    pub fn validate(&self) -> Result<(), ControlError> {
-        for (name, v) in [("a1", self.a1), ("a2", self.a2), ("a3", self.a3)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ControlError::InvalidGain { name, value: v });
-            }
-        }
-        if !(self.rest_speed.is_finite() && self.rest_speed >= 0.0) {
-            return Err(ControlError::InvalidGain { name: "rest_speed", value: self.rest_speed });
-        }
-        if !(self.accel_limit.is_finite() && self.accel_limit >= 0.0) {
-            return Err(ControlError::InvalidGain { name: "accel_limit", value: self.accel_limit });
-        }
-        Ok(())
+    /// [`InvalidParam`] naming the first offending gain.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("kinematic.a1", self.a1)?;
+        positive("kinematic.a2", self.a2)?;
+        positive("kinematic.a3", self.a3)?;
+        non_negative("kinematic.rest_speed", self.rest_speed)?;
+        non_negative("kinematic.accel_limit", self.accel_limit)
     }
 
     /// The longitudinal correction: a1 e1, or beyond e_l = A / a1^2 the time-optimal

@@ -37,6 +37,11 @@ pub fn diag(a: f64, b: f64) -> Mat2 {
     [[a, 0.0], [0.0, b]]
 }
 
+/// The rule [`is_hurwitz`] checks, for parameter errors.
+pub const HURWITZ: &str = "Hurwitz (finite, trace < 0 and det > 0)";
+/// The rule [`is_spd`] checks, for parameter errors.
+pub const SPD: &str = "symmetric positive definite (finite, m12 = m21, m11 > 0 and det > 0)";
+
 /// True if every eigenvalue of `m` has a negative real part (for 2x2: trace < 0 and det > 0).
 pub fn is_hurwitz(m: &Mat2) -> bool {
     let tr = m[0][0] + m[1][1];

@@ -21,19 +21,15 @@ pub use kinematic::{error_rates, lyapunov_m1, posture_error, KinematicGains};
 pub use lyapunov::{solve_lyapunov, Mat2};
 pub use tsk::{OperatingPoint, Tsk, TskParams};
 
+use crate::param::InvalidParam;
 use crate::robot::{DynParams, Limits};
 
 /// Errors in controller parameters.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ControlError {
-    /// A gain out of range.
-    #[error("controller gain `{name}` = {value} is out of range (must be finite and positive)")]
-    InvalidGain {
-        /// The gain's name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-    },
+    /// A gain or matrix out of range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParam),
     /// Lambda is not Hurwitz.
     #[error("Lambda = {matrix:?} is not Hurwitz (needs trace < 0 and det > 0)")]
     NotHurwitz {
@@ -49,8 +45,8 @@ pub enum ControlError {
         matrix: Mat2,
     },
     /// The nominal model is invalid.
-    #[error("invalid nominal model: {0}")]
-    InvalidModel(String),
+    #[error("invalid nominal model")]
+    InvalidModel(#[source] InvalidParam),
     /// An unknown controller name.
     #[error("unknown controller `{0}` (known: kinematic, inverse-dynamics, tsk)")]
     UnknownController(String),

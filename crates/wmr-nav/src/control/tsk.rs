@@ -47,8 +47,14 @@
 //! Eqs. (13)-(22), Lemma 1, Theorem 1.
 
 use super::dynamic::{Command, CommandLimiter, ControlInput, DynamicController};
-use super::lyapunov::{diag, is_spd, mul_vec, solve, solve_lyapunov, Mat2};
+use super::lyapunov::{
+    diag, is_hurwitz, is_spd, mul_vec, solve, solve_lyapunov, Mat2, HURWITZ, SPD,
+};
 use super::ControlError;
+use crate::param::{
+    each, is_non_negative, is_positive, non_negative, positive, require, InvalidParam,
+    NON_NEGATIVE, POSITIVE,
+};
 use crate::robot::{DynParams, Limits};
 use serde::{Deserialize, Serialize};
 
@@ -144,46 +150,25 @@ impl TskParams {
     /// Checks Lambda is Hurwitz, Q SPD, and the gains and bounds are in range.
     ///
     /// # Errors
-    /// The first problem found.
-    pub fn validate(&self) -> Result<(), ControlError> {
-        solve_lyapunov(&self.lambda, &self.q)?;
-        let positive = [
-            ("eta1", self.eta1),
-            ("eta2", self.eta2),
-            ("b_min", self.b_min),
-            ("b_max", self.b_max),
-            ("a_bound", self.a_bound),
-        ];
-        let sets = self.mf_center.iter().chain(&self.mf_sigma).map(|&v| ("mf_center/mf_sigma", v));
-        for (name, v) in positive.into_iter().chain(sets) {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ControlError::InvalidGain { name, value: v });
-            }
-        }
-        for (name, v) in [
-            ("kv", self.kv[0]),
-            ("kv", self.kv[1]),
-            ("boundary_layer", self.boundary_layer),
-            ("dead_zone", self.dead_zone),
-            ("saturation_hold", self.saturation_hold),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ControlError::InvalidGain { name, value: v });
-            }
-        }
-        if self.b_min > 1.0 || self.b_max < 1.0 {
-            return Err(ControlError::InvalidGain {
-                name: "b_min/b_max (must bracket 1)",
-                value: self.b_min,
-            });
-        }
-        if !(0.0..1.0).contains(&self.b_off) {
-            return Err(ControlError::InvalidGain {
-                name: "b_off (must be in [0, 1))",
-                value: self.b_off,
-            });
-        }
-        Ok(())
+    /// [`InvalidParam`] for the first problem found.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        let (l, q) = (&self.lambda, &self.q);
+        require(is_hurwitz(l), "tsk.lambda", format_args!("{l:?}"), HURWITZ)?;
+        require(is_spd(q), "tsk.q", format_args!("{q:?}"), SPD)?;
+        positive("tsk.eta1", self.eta1)?;
+        positive("tsk.eta2", self.eta2)?;
+        positive("tsk.b_min", self.b_min)?;
+        positive("tsk.b_max", self.b_max)?;
+        positive("tsk.a_bound", self.a_bound)?;
+        each("tsk.mf_center", &self.mf_center, is_positive, POSITIVE)?;
+        each("tsk.mf_sigma", &self.mf_sigma, is_positive, POSITIVE)?;
+        each("tsk.kv", &self.kv, is_non_negative, NON_NEGATIVE)?;
+        non_negative("tsk.boundary_layer", self.boundary_layer)?;
+        non_negative("tsk.dead_zone", self.dead_zone)?;
+        non_negative("tsk.saturation_hold", self.saturation_hold)?;
+        require(self.b_min <= 1.0, "tsk.b_min", self.b_min, "<= 1 (the bounds bracket 1)")?;
+        require(self.b_max >= 1.0, "tsk.b_max", self.b_max, ">= 1 (the bounds bracket 1)")?;
+        require((0.0..1.0).contains(&self.b_off), "tsk.b_off", self.b_off, "in [0, 1)")
     }
 }
 
@@ -230,7 +215,7 @@ impl Tsk {
     /// Invalid parameters ([`TskParams::validate`]) or model.
     pub fn new(p: TskParams, model: DynParams, limits: Limits) -> Result<Self, ControlError> {
         p.validate()?;
-        model.validate().map_err(|e| ControlError::InvalidModel(e.to_string()))?;
+        model.validate().map_err(ControlError::InvalidModel)?;
         let gamma = solve_lyapunov(&p.lambda, &p.q)?;
         debug_assert!(is_spd(&gamma));
         let [k1, k2, _, k4, _, k6] = model.k;
@@ -555,7 +540,7 @@ mod tests {
     #[test]
     fn validation() {
         let bad = TskParams { lambda: [[-1.0, 0.0], [0.0, 0.5]], ..Default::default() };
-        assert!(matches!(bad.validate(), Err(ControlError::NotHurwitz { .. })));
+        assert!(matches!(bad.validate(), Err(InvalidParam { name: "tsk.lambda", .. })));
         assert!(TskParams { eta1: 0.0, ..Default::default() }.validate().is_err());
         assert!(TskParams { kv: [-1.0, 0.0], ..Default::default() }.validate().is_err());
         assert!(TskParams { b_off: 1.0, ..Default::default() }.validate().is_err());

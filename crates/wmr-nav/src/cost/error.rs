@@ -1,18 +1,14 @@
 //! [`CostError`]: bad cost parameters or a grid that does not fit the layer.
 
+use crate::param::InvalidParam;
 use thiserror::Error;
 
 /// Error while building or updating a cost layer.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum CostError {
     /// A cost parameter is out of range.
-    #[error("invalid cost parameter `{name}`: {msg}")]
-    InvalidParam {
-        /// The parameter.
-        name: &'static str,
-        /// What is wrong.
-        msg: String,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidParam),
     /// An unknown cost mode name.
     #[error("unknown cost mode `{given}` (expected uniform, band or inflation)")]
     UnknownMode {

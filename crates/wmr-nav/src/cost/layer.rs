@@ -99,7 +99,7 @@ pub fn blocked_mask(grid: &OccupancyGrid, unknown_blocked: bool) -> Vec<bool> {
 /// Builds the cost layer of `grid` (see the module docs and [`CostParams`]).
 ///
 /// # Errors
-/// [`CostError::InvalidParam`] for bad parameters; [`CostError::TooLarge`] for a grid side above
+/// [`CostError::Invalid`] for bad parameters; [`CostError::TooLarge`] for a grid side above
 /// 2^30 cells.
 ///
 /// # Examples

@@ -1,6 +1,7 @@
 //! [`CostParams`] and [`CostMode`]: which cost layer, with which numbers (config section `cost`).
 
 use super::CostError;
+use crate::param::{non_negative, InvalidParam};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -100,34 +101,22 @@ impl CostParams {
     /// Checks every value is finite and in range.
     ///
     /// # Errors
-    /// [`CostError::InvalidParam`] naming the first bad field: a negative or non-finite length,
+    /// [`CostError::Invalid`] naming the first bad field: a negative or non-finite length,
     /// penalty or decay rate, or `band_min_m >= band_max_m`.
     pub fn validate(&self) -> Result<(), CostError> {
-        let nonneg = |name: &'static str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(CostError::InvalidParam {
-                    name,
-                    msg: format!("{v} must be finite and non-negative"),
-                })
-            }
-        };
-        nonneg("band_min_m", self.band_min_m)?;
-        nonneg("band_max_m", self.band_max_m)?;
-        nonneg("band_penalty_cells", self.band_penalty_cells)?;
+        non_negative("cost.band_min_m", self.band_min_m)?;
+        non_negative("cost.band_max_m", self.band_max_m)?;
+        non_negative("cost.band_penalty_cells", self.band_penalty_cells)?;
         if let Some(r) = self.band_lethal_radius_m {
-            nonneg("band_lethal_radius_m", r)?;
+            non_negative("cost.band_lethal_radius_m", r)?;
         }
-        nonneg("robot_radius_m", self.robot_radius_m)?;
-        nonneg("inflation_radius_m", self.inflation_radius_m)?;
-        nonneg("cost_scaling_factor", self.cost_scaling_factor)?;
-        nonneg("inflation_max_penalty", self.inflation_max_penalty)?;
+        non_negative("cost.robot_radius_m", self.robot_radius_m)?;
+        non_negative("cost.inflation_radius_m", self.inflation_radius_m)?;
+        non_negative("cost.cost_scaling_factor", self.cost_scaling_factor)?;
+        non_negative("cost.inflation_max_penalty", self.inflation_max_penalty)?;
         if self.band_min_m >= self.band_max_m {
-            return Err(CostError::InvalidParam {
-                name: "band_min_m",
-                msg: format!("{} must be below band_max_m {}", self.band_min_m, self.band_max_m),
-            });
+            let rule = format!("below `cost.band_max_m` ({})", self.band_max_m);
+            return Err(InvalidParam::new("cost.band_min_m", self.band_min_m, rule).into());
         }
         Ok(())
     }

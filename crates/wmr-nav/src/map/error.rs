@@ -1,6 +1,7 @@
 //! [`MapError`]: everything that can go wrong while loading or resampling a map.
 //!
-//! Every message is one line and names the file (or map spec) and the problem.
+//! Every message is one line and names the file (or map spec) and the problem; errors of the
+//! libraries underneath (I/O, YAML, PNG decoding) are kept as the source.
 
 use std::path::PathBuf;
 use thiserror::Error;
@@ -17,12 +18,20 @@ pub enum MapError {
         source: std::io::Error,
     },
     /// A YAML file is not valid YAML.
-    #[error("{}: invalid YAML: {msg}", path.display())]
+    #[error("{}: invalid YAML", path.display())]
     Yaml {
         /// The YAML file.
         path: PathBuf,
         /// What the YAML parser said.
-        msg: String,
+        source: yaml_rust2::ScanError,
+    },
+    /// A text file is not UTF-8.
+    #[error("{}: file is not UTF-8 text", path.display())]
+    NotText {
+        /// The file.
+        path: PathBuf,
+        /// The decoding error.
+        source: std::string::FromUtf8Error,
     },
     /// A YAML map description is not a mapping (key: value pairs).
     #[error("{}: the map description must be a YAML mapping of key: value pairs", path.display())]
@@ -85,6 +94,14 @@ pub enum MapError {
         /// What is wrong.
         msg: String,
     },
+    /// A PNG image could not be decoded.
+    #[error("{}: bad PNG", path.display())]
+    Png {
+        /// The image file.
+        path: PathBuf,
+        /// What the decoder said.
+        source: image::ImageError,
+    },
     /// A map file is malformed at a given line (for line-oriented text formats).
     #[error("{}:{line}: {msg}", path.display())]
     Parse {
@@ -119,13 +136,8 @@ pub enum MapError {
         spec: String,
     },
     /// A loading parameter is out of range (a threshold override, the cell size, ...).
-    #[error("invalid map parameter `{name}`: {msg}")]
-    InvalidParam {
-        /// The parameter.
-        name: &'static str,
-        /// What is wrong.
-        msg: String,
-    },
+    #[error(transparent)]
+    Invalid(#[from] crate::param::InvalidParam),
     /// A Moving AI `.map` could not be loaded.
     #[error(transparent)]
     MovingAi(#[from] super::movingai::MovingAiError),

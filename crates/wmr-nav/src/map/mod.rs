@@ -30,7 +30,7 @@ use std::path::Path;
 /// Threshold overrides apply to ROS maps only; `unknown_blocked` is read by the cost layers.
 ///
 /// # Errors
-/// [`MapError::UnknownFormat`] for any other spec; [`MapError::InvalidParam`] for bad `params`;
+/// [`MapError::UnknownFormat`] for any other spec; [`MapError::Invalid`] for bad `params`;
 /// whatever the chosen loader or [`resample::resample`] returns.
 ///
 /// # Examples

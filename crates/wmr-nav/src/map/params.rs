@@ -1,6 +1,7 @@
 //! [`MapParams`]: how a map is loaded (config section `map`, command-line overrides).
 
 use super::MapError;
+use crate::param::{positive, require, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// Settings for loading a map.
@@ -42,37 +43,25 @@ impl MapParams {
     /// Checks every value is in range.
     ///
     /// # Errors
-    /// [`MapError::InvalidParam`] for a threshold override outside [0, 1] (or NaN), overrides with
+    /// [`MapError::Invalid`] for a threshold override outside [0, 1] (or NaN), overrides with
     /// free >= occupied, or a non-positive or non-finite resolution or cell size.
     pub fn validate(&self) -> Result<(), MapError> {
         for (name, v) in
-            [("occupied_thresh", self.occupied_thresh), ("free_thresh", self.free_thresh)]
+            [("map.occupied_thresh", self.occupied_thresh), ("map.free_thresh", self.free_thresh)]
         {
             if let Some(v) = v {
-                if !(0.0..=1.0).contains(&v) {
-                    return Err(MapError::InvalidParam {
-                        name,
-                        msg: format!("{v} is not a probability in [0, 1]"),
-                    });
-                }
+                require((0.0..=1.0).contains(&v), name, v, "a probability in [0, 1]")?;
             }
         }
         if let (Some(f), Some(o)) = (self.free_thresh, self.occupied_thresh) {
             if f >= o {
-                return Err(MapError::InvalidParam {
-                    name: "free_thresh",
-                    msg: format!("{f} must be below occupied_thresh {o}"),
-                });
+                let rule = format!("below `map.occupied_thresh` ({o})");
+                return Err(InvalidParam::new("map.free_thresh", f, rule).into());
             }
         }
-        for (name, v) in [("resolution", self.resolution), ("cell_size", self.cell_size)] {
+        for (name, v) in [("map.resolution", self.resolution), ("map.cell_size", self.cell_size)] {
             if let Some(v) = v {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(MapError::InvalidParam {
-                        name,
-                        msg: format!("{v} m must be a positive finite length"),
-                    });
-                }
+                positive(name, v)?;
             }
         }
         Ok(())

@@ -12,6 +12,7 @@
 //! nothing, as the map border does for the cost layers.
 
 use super::{MapError, Occupancy, OccupancyGrid};
+use crate::param::{positive, InvalidParam};
 
 /// Relative tolerance on the cell-size ratio (a 0.4 / 0.05 computed in floating point is 8).
 const EPS: f64 = 1e-9;
@@ -43,24 +44,16 @@ fn spans(fine: usize, ratio: f64) -> Vec<(usize, usize)> {
 /// A cell size equal to the resolution (within 1e-9 relative) returns a copy.
 ///
 /// # Errors
-/// [`MapError::InvalidParam`] if `cell_size` is not finite and positive, or smaller than the
+/// [`MapError::Invalid`] if `cell_size` is not finite and positive, or smaller than the
 /// grid's resolution (resampling only coarsens).
 pub fn resample(grid: &OccupancyGrid, cell_size: f64) -> Result<OccupancyGrid, MapError> {
     let res = grid.resolution();
-    if !(cell_size.is_finite() && cell_size > 0.0) {
-        return Err(MapError::InvalidParam {
-            name: "cell_size",
-            msg: format!("{cell_size} m must be a positive finite length"),
-        });
-    }
+    positive("map.cell_size", cell_size)?;
     let mut ratio = cell_size / res;
     if ratio < 1.0 - EPS {
-        return Err(MapError::InvalidParam {
-            name: "cell_size",
-            msg: format!(
-                "{cell_size} m is finer than the map's resolution {res} m (resampling only coarsens)"
-            ),
-        });
+        let rule =
+            format!("no finer than the map's resolution ({res} m): resampling only coarsens");
+        return Err(InvalidParam::new("map.cell_size", cell_size, rule).into());
     }
     if (ratio - ratio.round()).abs() < EPS * ratio {
         ratio = ratio.round();

@@ -89,13 +89,12 @@ pub fn load_yaml(path: &Path, params: &MapParams) -> Result<OccupancyGrid, MapEr
 /// Reads and checks a map description (applying the threshold overrides of `params`).
 ///
 /// # Errors
-/// [`MapError::Io`] if unreadable; otherwise see [`parse_yaml`].
+/// [`MapError::Io`] if unreadable, [`MapError::NotText`] if not UTF-8; otherwise see
+/// [`parse_yaml`].
 pub fn read_yaml(path: &Path, params: &MapParams) -> Result<RosMapYaml, MapError> {
     let bytes = read_file(path)?;
-    let text = String::from_utf8(bytes).map_err(|_| MapError::Yaml {
-        path: path.to_path_buf(),
-        msg: "file is not UTF-8 text".into(),
-    })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|source| MapError::NotText { path: path.to_path_buf(), source })?;
     parse_yaml(path, &text, params)
 }
 
@@ -104,12 +103,12 @@ pub fn read_yaml(path: &Path, params: &MapParams) -> Result<RosMapYaml, MapError
 /// # Errors
 /// [`MapError::Yaml`], [`MapError::NotMapping`], [`MapError::MissingField`],
 /// [`MapError::WrongType`], [`MapError::InvalidValue`], [`MapError::NonZeroYaw`],
-/// [`MapError::UnsupportedMode`], [`MapError::InvalidParam`] (bad overrides).
+/// [`MapError::UnsupportedMode`], [`MapError::Invalid`] (bad overrides).
 pub fn parse_yaml(path: &Path, text: &str, params: &MapParams) -> Result<RosMapYaml, MapError> {
     params.validate()?;
     let p = || path.to_path_buf();
-    let docs = YamlLoader::load_from_str(text)
-        .map_err(|e| MapError::Yaml { path: p(), msg: e.to_string().replace('\n', " ") })?;
+    let docs =
+        YamlLoader::load_from_str(text).map_err(|source| MapError::Yaml { path: p(), source })?;
     let doc = match docs.first() {
         Some(d @ Yaml::Hash(_)) => d,
         _ => return Err(MapError::NotMapping { path: p() }),
@@ -226,7 +225,7 @@ pub fn parse_yaml(path: &Path, text: &str, params: &MapParams) -> Result<RosMapY
 ///
 /// # Errors
 /// [`MapError::Io`], [`MapError::Format`] (malformed, truncated or unsupported image),
-/// [`MapError::TooLarge`].
+/// [`MapError::Png`] (a PNG the decoder rejects), [`MapError::TooLarge`].
 pub fn load_image(meta: &RosMapYaml) -> Result<OccupancyGrid, MapError> {
     let path = meta.image.as_path();
     let bytes = read_file(path)?;
@@ -503,7 +502,7 @@ fn decode_png(path: &Path, bytes: &[u8], c: &Classifier) -> Result<Decoded, MapE
     };
     let mut lim = Limits::default();
     lim.max_alloc = Some(1 << 30);
-    let bad = |e: image::ImageError| fmt_err(path, format!("bad PNG: {e}").replace('\n', " "));
+    let bad = |source| MapError::Png { path: path.to_path_buf(), source };
     let (w, h) = reader(lim.clone()).into_dimensions().map_err(bad)?;
     check_size(path, w.into(), h.into())?;
     lim.max_image_width = Some(w);

@@ -1,6 +1,7 @@
 //! Obstacles that the map does not show, given as shapes in world metres (config `[[mission.obstacles]]`).
 
 use crate::map::{Cell, Occupancy, OccupancyGrid};
+use crate::param::{require, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// A shape in world coordinates, m.
@@ -33,28 +34,23 @@ impl Shape {
     /// Checks all coordinates are finite and sizes positive.
     ///
     /// # Errors
-    /// A message naming the problem.
-    pub fn validate(&self) -> Result<(), String> {
+    /// [`InvalidParam`] for `mission.obstacles`, showing the shape.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        const NAME: &str = "mission.obstacles";
         match *self {
             Shape::Rect { x0, y0, x1, y1 } => {
-                if ![x0, y0, x1, y1].iter().all(|v| v.is_finite()) {
-                    return Err("rectangle with a non-finite coordinate".into());
-                }
-                if x1 <= x0 || y1 <= y0 {
-                    return Err(format!(
-                        "rectangle ({x0}, {y0})-({x1}, {y1}) is empty: need x1 > x0 and y1 > y0"
-                    ));
-                }
+                let shape = format_args!("rect ({x0}, {y0})-({x1}, {y1})");
+                let finite = [x0, y0, x1, y1].iter().all(|v| v.is_finite());
+                require(finite, NAME, shape, "a rectangle with finite corners")?;
+                let rule = "a non-empty rectangle (x1 > x0 and y1 > y0)";
+                require(x1 > x0 && y1 > y0, NAME, shape, rule)
             }
             Shape::Circle { x, y, r } => {
-                if ![x, y, r].iter().all(|v| v.is_finite()) || r <= 0.0 {
-                    return Err(format!(
-                        "circle at ({x}, {y}) needs a finite positive radius, got {r}"
-                    ));
-                }
+                let shape = format_args!("circle at ({x}, {y}) of radius {r}");
+                let ok = x.is_finite() && y.is_finite() && r.is_finite() && r > 0.0;
+                require(ok, NAME, shape, "a circle with a finite centre and a finite radius > 0")
             }
         }
-        Ok(())
     }
 
     /// True if the shape overlaps the square cell centred at `c` with edge `res`.

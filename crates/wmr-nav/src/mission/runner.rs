@@ -209,8 +209,11 @@ pub enum MissionError {
         y: f64,
     },
     /// A bad parameter.
-    #[error("invalid mission parameter: {0}")]
-    Invalid(String),
+    #[error(transparent)]
+    Invalid(#[from] crate::param::InvalidParam),
+    /// A bad sensor parameter.
+    #[error(transparent)]
+    Sensor(#[from] crate::sense::SenseError),
     /// From the cost layer.
     #[error(transparent)]
     Cost(#[from] crate::cost::CostError),
@@ -354,7 +357,7 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
     } else {
         4.0 * active.traj.duration() + 120.0
     };
-    let sensor = RangeSensor::new(m.sensor).map_err(|e| MissionError::Invalid(e.to_string()))?;
+    let sensor = RangeSensor::new(m.sensor)?;
     let sense_every = ((1.0 / (m.sensor.rate_hz * sim.dt())).round() as u64).max(1);
     let known_points = m.localization.known_points.clone();
     let periodic = if known_points.is_empty() && m.localization.auto_spacing_m > 0.0 {
@@ -635,7 +638,7 @@ fn validate(m: &Mission) -> Result<(), MissionError> {
         return Err(MissionError::WorldMismatch(describe(b), describe(a)));
     }
     for s in &m.params.obstacles {
-        s.validate().map_err(MissionError::Invalid)?;
+        s.validate()?;
     }
     let p = &m.params;
     for (name, v) in [
@@ -643,29 +646,17 @@ fn validate(m: &Mission) -> Result<(), MissionError> {
         ("mission.max_tracking_error_m", p.max_tracking_error_m),
         ("localization.correction_radius_m", m.localization.correction_radius_m),
     ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(MissionError::Invalid(format!(
-                "{name} must be finite and positive, got {v}"
-            )));
-        }
+        crate::param::positive(name, v)?;
     }
     for (name, v) in [
         ("mission.max_time_s", p.max_time_s),
         ("mission.collision_lookahead_s", p.collision_lookahead_s),
+        ("localization.auto_spacing_m", m.localization.auto_spacing_m),
     ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(MissionError::Invalid(format!("{name} must be finite and >= 0, got {v}")));
-        }
-    }
-    if !(m.localization.auto_spacing_m.is_finite() && m.localization.auto_spacing_m >= 0.0) {
-        return Err(MissionError::Invalid(
-            "localization.auto_spacing_m must be finite and >= 0".into(),
-        ));
+        crate::param::non_negative(name, v)?;
     }
     for kp in &m.localization.known_points {
-        if !(kp[0].is_finite() && kp[1].is_finite()) {
-            return Err(MissionError::Invalid("a known point has a non-finite coordinate".into()));
-        }
+        crate::param::each("localization.known_points", kp, f64::is_finite, "finite")?;
     }
     Ok(())
 }

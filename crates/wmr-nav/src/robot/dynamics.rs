@@ -7,6 +7,7 @@
 //! and Martins & Brandao (2018).
 
 use super::RobotError;
+use crate::param::{finite, positive, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// The six parameters K = [k1..k6] of (6): k1, k2 in s, k3 in s*m/rad^2, k4, k6 dimensionless,
@@ -44,21 +45,14 @@ impl DynParams {
     /// Checks every k_i is finite and k1, k2, k4, k6 > 0 (the paper's requirement).
     ///
     /// # Errors
-    /// [`RobotError::InvalidParameter`] naming the first offending k_i.
-    pub fn validate(&self) -> Result<(), RobotError> {
+    /// [`InvalidParam`] naming the first offending k_i.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
         const NAMES: [&str; 6] = ["k1", "k2", "k3", "k4", "k5", "k6"];
         for (i, &k) in self.k.iter().enumerate() {
-            let must_be_positive = matches!(i, 0 | 1 | 3 | 5);
-            if !k.is_finite() || (must_be_positive && k <= 0.0) {
-                return Err(RobotError::InvalidParameter {
-                    name: NAMES[i],
-                    value: k,
-                    reason: if must_be_positive {
-                        "must be finite and > 0"
-                    } else {
-                        "must be finite"
-                    },
-                });
+            if matches!(i, 0 | 1 | 3 | 5) {
+                positive(NAMES[i], k)?;
+            } else {
+                finite(NAMES[i], k)?;
             }
         }
         Ok(())
@@ -154,36 +148,34 @@ impl PhysicalParams {
     /// K from (7)-(12). R_t (tyre radius) and r (wheel radius) are kept apart as in the paper.
     ///
     /// # Errors
-    /// [`RobotError::InvalidParameter`] if a quantity that divides (R_a, k_a, r, d, k_PT, k_PR) is
-    /// not positive, any quantity is not finite, or the resulting K is invalid.
+    /// [`RobotError::Invalid`] if a quantity that divides (R_a, k_a, r, d, k_PT, k_PR) is not
+    /// finite and positive, any other quantity is not finite, or the resulting K is invalid.
     ///
     /// # References
     /// Eqs. (7)-(12).
     pub fn to_dyn_params(&self) -> Result<DynParams, RobotError> {
         let p = self;
-        for (name, v, positive) in [
-            ("ra", p.ra, true),
-            ("ka", p.ka, true),
-            ("kb", p.kb, false),
-            ("m", p.m, false),
-            ("r", p.r, true),
-            ("rt", p.rt, false),
-            ("ie", p.ie, false),
-            ("iz", p.iz, false),
-            ("b", p.b, false),
-            ("d", p.d, true),
-            ("be", p.be, false),
-            ("kpt", p.kpt, true),
-            ("kdt", p.kdt, false),
-            ("kpr", p.kpr, true),
-            ("kdr", p.kdr, false),
+        for (name, v, divides) in [
+            ("robot.physical.ra", p.ra, true),
+            ("robot.physical.ka", p.ka, true),
+            ("robot.physical.kb", p.kb, false),
+            ("robot.physical.m", p.m, false),
+            ("robot.physical.r", p.r, true),
+            ("robot.physical.rt", p.rt, false),
+            ("robot.physical.ie", p.ie, false),
+            ("robot.physical.iz", p.iz, false),
+            ("robot.physical.b", p.b, false),
+            ("robot.physical.d", p.d, true),
+            ("robot.physical.be", p.be, false),
+            ("robot.physical.kpt", p.kpt, true),
+            ("robot.physical.kdt", p.kdt, false),
+            ("robot.physical.kpr", p.kpr, true),
+            ("robot.physical.kdr", p.kdr, false),
         ] {
-            if !v.is_finite() || (positive && v <= 0.0) {
-                return Err(RobotError::InvalidParameter {
-                    name,
-                    value: v,
-                    reason: if positive { "must be finite and > 0" } else { "must be finite" },
-                });
+            if divides {
+                positive(name, v)?;
+            } else {
+                finite(name, v)?;
             }
         }
         let ra_ka = p.ra / p.ka;
@@ -250,7 +242,7 @@ mod tests {
     fn rejects_non_positive_k() {
         let mut k = DynParams::PIONEER_2008;
         k.k[3] = 0.0;
-        assert!(matches!(k.validate(), Err(RobotError::InvalidParameter { name: "k4", .. })));
+        assert!(matches!(k.validate(), Err(InvalidParam { name: "k4", .. })));
         let mut k = DynParams::PIONEER_2008;
         k.k[2] = f64::NAN;
         assert!(k.validate().is_err());

@@ -1,5 +1,6 @@
 //! Wheel-encoder geometry and calibration of a differential-drive robot (default: Pioneer 3-DX).
 
+use crate::param::{positive, require, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// Wheel encoders: resolution and geometry, and the odometry's calibration errors.
@@ -42,36 +43,21 @@ impl Default for EncoderParams {
 }
 
 impl EncoderParams {
-    /// Checks resolution, track and radius are positive and the errors are finite and above -1.
+    /// Checks resolution, track and radius are finite and positive and the relative errors are in
+    /// (-0.5, 0.5).
     ///
     /// # Errors
-    /// [`super::RobotError::InvalidParameter`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), super::RobotError> {
+    /// [`InvalidParam`] naming the first offending field.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("robot.encoder.tick_m", self.tick_m)?;
+        positive("robot.encoder.track_m", self.track_m)?;
+        positive("robot.encoder.wheel_radius_m", self.wheel_radius_m)?;
         for (name, v) in [
-            ("tick_m", self.tick_m),
-            ("track_m", self.track_m),
-            ("wheel_radius_m", self.wheel_radius_m),
+            ("robot.encoder.right_radius_error", self.right_radius_error),
+            ("robot.encoder.left_radius_error", self.left_radius_error),
+            ("robot.encoder.track_error", self.track_error),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(super::RobotError::InvalidParameter {
-                    name,
-                    value: v,
-                    reason: "must be finite and > 0",
-                });
-            }
-        }
-        for (name, v) in [
-            ("right_radius_error", self.right_radius_error),
-            ("left_radius_error", self.left_radius_error),
-            ("track_error", self.track_error),
-        ] {
-            if !(v.is_finite() && v > -0.5 && v < 0.5) {
-                return Err(super::RobotError::InvalidParameter {
-                    name,
-                    value: v,
-                    reason: "must be finite and in (-0.5, 0.5)",
-                });
-            }
+            require(v > -0.5 && v < 0.5, name, v, "in (-0.5, 0.5)")?;
         }
         Ok(())
     }

@@ -1,5 +1,6 @@
 //! Velocity and acceleration limits of the robot (defaults: Pioneer 3-DX).
 
+use crate::param::{positive, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// Actuator limits, applied to the commands sent to the robot and respected by trajectories.
@@ -32,18 +33,14 @@ impl Limits {
         (v.clamp(-self.v_max, self.v_max), omega.clamp(-self.omega_max, self.omega_max))
     }
 
-    /// Checks every limit is finite and positive; returns the offending field's name otherwise.
-    pub fn validate(&self) -> Result<(), &'static str> {
-        for (name, v) in [
-            ("v_max", self.v_max),
-            ("omega_max", self.omega_max),
-            ("a_max", self.a_max),
-            ("alpha_max", self.alpha_max),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(name);
-            }
-        }
-        Ok(())
+    /// Checks every limit is finite and positive.
+    ///
+    /// # Errors
+    /// [`InvalidParam`] naming the first offending limit.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("robot.limits.v_max", self.v_max)?;
+        positive("robot.limits.omega_max", self.omega_max)?;
+        positive("robot.limits.a_max", self.a_max)?;
+        positive("robot.limits.alpha_max", self.alpha_max)
     }
 }

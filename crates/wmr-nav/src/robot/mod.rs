@@ -15,21 +15,15 @@ pub use encoder::EncoderParams;
 pub use limits::Limits;
 pub use plant::{Plant, PlantState};
 
+use crate::param::{positive, InvalidParam};
 use serde::{Deserialize, Serialize};
 
 /// Errors in robot parameters.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RobotError {
     /// A parameter is out of range.
-    #[error("robot parameter `{name}` = {value} {reason}")]
-    InvalidParameter {
-        /// The parameter's name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// What it must be.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidParam),
     /// An unknown model preset.
     #[error("unknown robot model `{0}` (known: pioneer2008, pioneer2018)")]
     UnknownModel(String),
@@ -92,22 +86,7 @@ impl RobotParams {
     pub fn validate(&self) -> Result<(), RobotError> {
         self.dynamics()?;
         self.encoder.validate()?;
-        if !(self.radius_m.is_finite() && self.radius_m > 0.0) {
-            return Err(RobotError::InvalidParameter {
-                name: "radius_m",
-                value: self.radius_m,
-                reason: "must be finite and > 0",
-            });
-        }
-        self.limits.validate().map_err(|name| {
-            let l = &self.limits;
-            let value = match name {
-                "v_max" => l.v_max,
-                "omega_max" => l.omega_max,
-                "a_max" => l.a_max,
-                _ => l.alpha_max,
-            };
-            RobotError::InvalidParameter { name, value, reason: "must be finite and > 0" }
-        })
+        positive("robot.radius_m", self.radius_m)?;
+        Ok(self.limits.validate()?)
     }
 }

@@ -22,6 +22,7 @@ use thiserror::Error;
 use super::raycast::{cast_ray, RayEnd};
 use crate::geom::{wrap_angle, Pose};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
+use crate::param::{non_negative, positive, require, InvalidParam};
 use crate::rng::splitmix64;
 
 /// Which sensor.
@@ -76,6 +77,29 @@ impl Default for SensorParams {
     }
 }
 
+impl SensorParams {
+    /// Checks every field is in range.
+    ///
+    /// # Errors
+    /// [`InvalidParam`] naming the first offending field (as in the `[sensor]` table).
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("sensor.range_m", self.range_m)?;
+        positive("sensor.rate_hz", self.rate_hz)?;
+        non_negative("sensor.noise_std_m", self.noise_std_m)?;
+        if let Some(f) = self.fov_deg {
+            require(f > 0.0 && f <= 360.0, "sensor.fov_deg", f, "in (0, 360]")?;
+        }
+        if let Some(n) = self.beams {
+            require((1..=100_000).contains(&n), "sensor.beams", n, "in 1..=100000")?;
+        }
+        if let Some(w) = self.beam_width_deg {
+            require((0.0..180.0).contains(&w), "sensor.beam_width_deg", w, "in [0, 180)")?;
+        }
+        let k = self.rays_per_beam;
+        require((1..=1000).contains(&k), "sensor.rays_per_beam", k, "in 1..=1000")
+    }
+}
+
 /// The Pioneer 3-DX's sonar bearings, degrees (front array, then rear array).
 const PIONEER_SONARS_DEG: [f64; 16] = [
     90.0, 50.0, 30.0, 10.0, -10.0, -30.0, -50.0, -90.0, -90.0, -130.0, -150.0, -170.0, 170.0,
@@ -86,13 +110,8 @@ const PIONEER_SONARS_DEG: [f64; 16] = [
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SenseError {
     /// A parameter is out of range.
-    #[error("sensor parameter {name} {reason}")]
-    InvalidParam {
-        /// Field name.
-        name: &'static str,
-        /// What is wrong.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidParam),
 }
 
 /// One beam of a scan.
@@ -167,30 +186,9 @@ impl RangeSensor {
     /// A sensor from its parameters.
     ///
     /// # Errors
-    /// [`SenseError::InvalidParam`] naming the first out-of-range field.
+    /// [`SenseError::Invalid`] naming the first out-of-range field ([`SensorParams::validate`]).
     pub fn new(params: SensorParams) -> Result<Self, SenseError> {
-        let bad = |name, reason| Err(SenseError::InvalidParam { name, reason });
-        if !(params.range_m.is_finite() && params.range_m > 0.0) {
-            return bad("range_m", "must be finite and positive");
-        }
-        if !(params.rate_hz.is_finite() && params.rate_hz > 0.0) {
-            return bad("rate_hz", "must be finite and positive");
-        }
-        if !(params.noise_std_m.is_finite() && params.noise_std_m >= 0.0) {
-            return bad("noise_std_m", "must be finite and >= 0");
-        }
-        if params.fov_deg.is_some_and(|f| !(f > 0.0 && f <= 360.0)) {
-            return bad("fov_deg", "must be in (0, 360]");
-        }
-        if params.beams.is_some_and(|n| n == 0 || n > 100_000) {
-            return bad("beams", "must be in 1..=100000");
-        }
-        if params.beam_width_deg.is_some_and(|w| !(0.0..180.0).contains(&w)) {
-            return bad("beam_width_deg", "must be in [0, 180)");
-        }
-        if params.rays_per_beam == 0 || params.rays_per_beam > 1000 {
-            return bad("rays_per_beam", "must be in 1..=1000");
-        }
+        params.validate()?;
         let sonar = params.kind == SensorKind::SonarRing;
         let bearings = if sonar && params.beams.is_none() && params.fov_deg.is_none() {
             PIONEER_SONARS_DEG.iter().map(|d| d.to_radians()).collect()

@@ -18,9 +18,9 @@ pub use simulator::{run, Environment, SimParams, Simulator, TrackConfig};
 /// Errors of the simulator and its configuration.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
-    /// A simulation or scenario parameter is out of range.
-    #[error("invalid parameter: {0}")]
-    InvalidParameter(&'static str),
+    /// A simulation, scenario or controller parameter is out of range.
+    #[error(transparent)]
+    Invalid(#[from] crate::param::InvalidParam),
     /// An unknown scenario name.
     #[error("unknown scenario `{0}` (known: nominal, mismatch, payload, disturbance, noise, offset, all)")]
     UnknownScenario(String),

@@ -9,6 +9,7 @@
 //! perturbs each reading, so the difference of two readings carries it once.
 
 use crate::geom::{wrap_angle, Pose};
+use crate::param::{non_negative, InvalidParam};
 use crate::rng::Rng;
 use crate::robot::{EncoderParams, PlantState};
 use serde::{Deserialize, Serialize};
@@ -30,14 +31,10 @@ impl OdometryNoise {
     /// Checks the deviations are finite and non-negative.
     ///
     /// # Errors
-    /// The offending field's name.
-    pub fn validate(&self) -> Result<(), &'static str> {
-        for (n, v) in [("tick_std", self.tick_std), ("slip_std", self.slip_std)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(n);
-            }
-        }
-        Ok(())
+    /// [`InvalidParam`] naming the offending field (as in the `[scenario.noise]` table).
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        non_negative("scenario.noise.tick_std", self.tick_std)?;
+        non_negative("scenario.noise.slip_std", self.slip_std)
     }
 }
 

@@ -27,6 +27,10 @@
 use super::odometry::OdometryNoise;
 use super::SimError;
 use crate::geom::Pose;
+use crate::param::{
+    each, finite, is_non_negative, is_positive, require, InvalidParam, FINITE, NON_NEGATIVE,
+    POSITIVE,
+};
 use crate::robot::DynParams;
 use serde::{Deserialize, Serialize};
 
@@ -141,20 +145,15 @@ impl Disturbance {
         d
     }
 
-    fn validate(&self) -> Result<(), SimError> {
-        let all = [self.constant, self.step, self.sine_amplitude, self.noise_std];
-        if !all
-            .iter()
-            .flatten()
-            .chain([&self.step_time_s, &self.sine_frequency_hz])
-            .all(|v| v.is_finite())
-            || self.noise_std.iter().any(|&v| v < 0.0)
-        {
-            return Err(SimError::InvalidParameter(
-                "scenario.disturbance: values must be finite, noise_std >= 0",
-            ));
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), InvalidParam> {
+        let finite_each = |name, v: &[f64; 2]| each(name, v, f64::is_finite, FINITE);
+        finite_each("scenario.disturbance.constant", &self.constant)?;
+        finite_each("scenario.disturbance.step", &self.step)?;
+        finite("scenario.disturbance.step_time_s", self.step_time_s)?;
+        finite_each("scenario.disturbance.sine_amplitude", &self.sine_amplitude)?;
+        finite("scenario.disturbance.sine_frequency_hz", self.sine_frequency_hz)?;
+        let noise = &self.noise_std;
+        each("scenario.disturbance.noise_std", noise, is_non_negative, NON_NEGATIVE)
     }
 }
 
@@ -230,24 +229,15 @@ impl ScenarioParams {
     /// Checks every magnitude.
     ///
     /// # Errors
-    /// [`SimError::InvalidParameter`] or an unknown model.
+    /// [`SimError::Invalid`] naming the first offending field, or an unknown model.
     pub fn validate(&self) -> Result<(), SimError> {
         DynParams::preset(&self.mismatch_model)?;
-        if !(self.payload_at.is_finite() && (0.0..=1.0).contains(&self.payload_at)) {
-            return Err(SimError::InvalidParameter("scenario.payload_at must be in [0, 1]"));
-        }
-        if !self.payload_scale.iter().all(|v| v.is_finite() && *v > 0.0) {
-            return Err(SimError::InvalidParameter(
-                "scenario.payload_scale must be finite and > 0",
-            ));
-        }
+        let at = self.payload_at;
+        require((0.0..=1.0).contains(&at), "scenario.payload_at", at, "in [0, 1]")?;
+        each("scenario.payload_scale", &self.payload_scale, is_positive, POSITIVE)?;
         self.disturbance.validate()?;
-        self.noise
-            .validate()
-            .map_err(|_| SimError::InvalidParameter("scenario.noise: deviations must be >= 0"))?;
-        if !self.offset.iter().all(|v| v.is_finite()) {
-            return Err(SimError::InvalidParameter("scenario.offset must be finite"));
-        }
+        self.noise.validate()?;
+        each("scenario.offset", &self.offset, f64::is_finite, FINITE)?;
         Ok(())
     }
 }

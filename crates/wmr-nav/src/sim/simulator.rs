@@ -18,6 +18,7 @@ use crate::control::{
     DynamicController, KinematicGains,
 };
 use crate::geom::Pose;
+use crate::param::{positive, InvalidParam};
 use crate::rng::Rng;
 use crate::robot::{Plant, PlantState, RobotParams};
 use crate::traj::{RefState, Trajectory};
@@ -45,23 +46,21 @@ impl SimParams {
     /// Substeps per sample.
     ///
     /// # Errors
-    /// Non-positive steps, or `dt_plant` not dividing `dt_control`.
+    /// [`SimError::Invalid`] for a step that is not finite and positive, or a `dt_plant` that does
+    /// not divide `dt_control` into 1 to 10^7 substeps.
     pub fn substeps(&self) -> Result<usize, SimError> {
-        if !(self.dt_plant.is_finite()
-            && self.dt_plant > 0.0
-            && self.dt_control.is_finite()
-            && self.dt_control > 0.0)
-        {
-            return Err(SimError::InvalidParameter(
-                "sim.dt_plant and sim.dt_control must be finite and > 0",
-            ));
-        }
+        positive("sim.dt_plant", self.dt_plant)?;
+        positive("sim.dt_control", self.dt_control)?;
         let n = (self.dt_control / self.dt_plant).round();
         if n < 1.0
             || ((n * self.dt_plant - self.dt_control).abs() > 1e-9 * self.dt_control)
             || n > 1e7
         {
-            return Err(SimError::InvalidParameter("sim.dt_plant must divide sim.dt_control"));
+            let rule = format!(
+                "`sim.dt_control` ({} s) divided by a whole number of substeps from 1 to 10^7",
+                self.dt_control
+            );
+            return Err(InvalidParam::new("sim.dt_plant", self.dt_plant, rule).into());
         }
         Ok(n as usize)
     }
@@ -140,7 +139,7 @@ impl Simulator {
     /// A simulator from its parts. The time starts at zero.
     ///
     /// # Errors
-    /// Invalid sample periods or kinematic gains.
+    /// [`SimError::Invalid`] for invalid sample periods or kinematic gains.
     pub fn new(
         sim: &SimParams,
         plant: Plant,
@@ -320,7 +319,8 @@ pub fn run(
 ) -> Result<Log, SimError> {
     let duration = trajectory.duration();
     if !(duration.is_finite() && duration > 0.0 && duration < 1e7) {
-        return Err(SimError::InvalidParameter("trajectory duration must be finite and > 0"));
+        let e = InvalidParam::new("trajectory duration", duration, "finite and in (0, 1e7) s");
+        return Err(e.into());
     }
     let r0 = trajectory.sample(0.0);
     let mut sim = Simulator::for_scenario(cfg, kind, scenario, r0.pose(), duration)?;

@@ -39,6 +39,7 @@ use thiserror::Error;
 use super::SampledTrajectory;
 use crate::geom::Pose;
 use crate::map::OccupancyGrid;
+use crate::param::{non_negative, positive, require, InvalidParam};
 use crate::robot::Limits;
 
 /// How a path becomes a trajectory.
@@ -104,37 +105,17 @@ impl PathToTrajectoryParams {
     /// Checks every parameter.
     ///
     /// # Errors
-    /// [`PathError::InvalidParam`] naming the first offending field.
-    pub fn validate(&self) -> Result<(), PathError> {
-        let positive = [
-            ("speed_mps", self.speed_mps),
-            ("sample_dt_s", self.sample_dt_s),
-            ("corner_tangent_max_m", self.corner_tangent_max_m),
-            ("lateral_accel_max_mps2", self.lateral_accel_max_mps2),
-            ("profile_ds_m", self.profile_ds_m),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(PathError::InvalidParam {
-                    name,
-                    reason: "must be finite and positive",
-                });
-            }
-        }
-        for (name, v) in
-            [("robot_radius_m", self.robot_radius_m), ("shortcut_margin_m", self.shortcut_margin_m)]
-        {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(PathError::InvalidParam { name, reason: "must be finite and >= 0" });
-            }
-        }
-        if !(self.limit_fraction > 0.0 && self.limit_fraction <= 1.0) {
-            return Err(PathError::InvalidParam {
-                name: "limit_fraction",
-                reason: "must be in (0, 1]",
-            });
-        }
-        Ok(())
+    /// [`InvalidParam`] naming the first offending field (as in the `[trajectory]` table).
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("trajectory.speed_mps", self.speed_mps)?;
+        positive("trajectory.sample_dt_s", self.sample_dt_s)?;
+        positive("trajectory.corner_tangent_max_m", self.corner_tangent_max_m)?;
+        positive("trajectory.lateral_accel_max_mps2", self.lateral_accel_max_mps2)?;
+        positive("trajectory.profile_ds_m", self.profile_ds_m)?;
+        non_negative("trajectory.robot_radius_m", self.robot_radius_m)?;
+        non_negative("trajectory.shortcut_margin_m", self.shortcut_margin_m)?;
+        let f = self.limit_fraction;
+        require(f > 0.0 && f <= 1.0, "trajectory.limit_fraction", f, "in (0, 1]")
     }
 }
 
@@ -164,17 +145,9 @@ pub enum PathError {
     /// The start pose or velocity is NaN or infinite.
     #[error("start state is not finite")]
     NonFiniteStart,
-    /// A robot limit is not finite and positive.
-    #[error("robot limit {0} must be finite and positive")]
-    InvalidLimits(&'static str),
-    /// A parameter is out of range.
-    #[error("path-to-trajectory parameter {name} {reason}")]
-    InvalidParam {
-        /// Field name.
-        name: &'static str,
-        /// What is wrong.
-        reason: &'static str,
-    },
+    /// A conversion parameter or a robot limit is out of range.
+    #[error(transparent)]
+    Invalid(#[from] InvalidParam),
     /// The trajectory would need more samples than allowed.
     #[error("trajectory would need {samples} samples (more than {max}); raise sample_dt_s")]
     TooManySamples {
@@ -257,16 +230,17 @@ pub fn from_path_with_initial_state(
     if !(start.pose.is_finite() && start.v.is_finite() && start.omega.is_finite()) {
         return Err(PathError::NonFiniteStart);
     }
-    limits.validate().map_err(PathError::InvalidLimits)?;
+    limits.validate()?;
     params.validate()?;
     let samples = match params.method {
         PathMethod::Paper => paper::samples(path, limits, params)?,
         PathMethod::Smooth => smooth::samples(path, grid, start, limits, params)?,
     };
     // Samples are finite with increasing times by construction; `new` only fails otherwise.
-    SampledTrajectory::new(samples).ok_or(PathError::InvalidParam {
-        name: "sample_dt_s",
-        reason: "gives non-increasing sample times",
+    SampledTrajectory::new(samples).ok_or_else(|| {
+        let dt = params.sample_dt_s;
+        let rule = "large enough for increasing sample times";
+        PathError::Invalid(InvalidParam::new("trajectory.sample_dt_s", dt, rule))
     })
 }
 
