@@ -38,7 +38,7 @@ fn example1(out: &Path) -> Result<Ex1, Box<dyn std::error::Error>> {
     let actual: Vec<[f64; 2]> =
         reference.iter().zip(ex.iter().zip(&ey)).map(|(r, (a, b))| [r[0] - a, r[1] - b]).collect();
     XyPlot::reference_vs_actual("Reference and actual trajectory (Example 1)", &reference, &actual)
-        .save(&out, "xy")?;
+        .save(out, "xy")?;
 
     let stack = StackedTimePlot::new("Tracking errors")
         .with_panel(Panel::new("e_x [m]").with_series(Series::new("TSK", t.clone(), ex.clone())))
@@ -48,7 +48,7 @@ fn example1(out: &Path) -> Result<Ex1, Box<dyn std::error::Error>> {
             t.clone(),
             eth.clone(),
         )));
-    stack.save(&out, "errors")?;
+    stack.save(out, "errors")?;
 
     // Several controllers in one stack (comparison figure).
     let scale = |v: &[f64], k: f64| v.iter().map(|x| x * k).collect::<Vec<f64>>();
@@ -62,7 +62,7 @@ fn example1(out: &Path) -> Result<Ex1, Box<dyn std::error::Error>> {
                 .with_series(Series::new("tsk", t.clone(), v.clone())),
         );
     }
-    cmp.save(&out, "errors_compare")?;
+    cmp.save(out, "errors_compare")?;
 
     let vr = 0.775 * PI / 60.0;
     let wr: Vec<f64> = t
@@ -100,14 +100,14 @@ fn example1(out: &Path) -> Result<Ex1, Box<dyn std::error::Error>> {
                     Series::new("ω", t.clone(), w.clone()).style(LineStyle::solid(palette::BLUE)),
                 ),
         );
-    vel.save(&out, "velocities")?;
+    vel.save(out, "velocities")?;
     TimePlot::new("Linear velocity", "v [m/s]")
         .with_series(Series::new("v", t.clone(), v))
         .with_series(
             Series::new("v_r", t.clone(), vec![vr; t.len()])
                 .style(LineStyle::dashed(palette::BLACK)),
         )
-        .save(&out, "v")?;
+        .save(out, "v")?;
 
     Ok(Ex1 { reference, actual, stack, vel })
 }
@@ -190,8 +190,8 @@ fn example2(out: &Path) -> Result<MapPlot, Box<dyn std::error::Error>> {
             [40.0, 5.0],
             Marker::new(MarkerShape::Triangle, palette::GREEN),
         ));
-    map.save(&out, "map")?;
-    map.clone().with_view_around_paths(2.0).save(&out, "map_zoom")?;
+    map.save(out, "map")?;
+    map.clone().with_view_around_paths(2.0).save(out, "map_zoom")?;
 
     // The same floor with a clearance-like scalar field.
     let clearance: Vec<f64> = floor
@@ -231,7 +231,7 @@ fn example2(out: &Path) -> Result<MapPlot, Box<dyn std::error::Error>> {
         }),
     );
     cost_map.paths.push(MapPath::new("planned path", driven, LineStyle::solid(palette::BLUE)));
-    cost_map.save(&out, "map_scalar")?;
+    cost_map.save(out, "map_scalar")?;
     let _ = &cost_map;
 
     Ok(map)
@@ -256,7 +256,7 @@ fn big_map(out: &Path) -> Result<(), Box<dyn std::error::Error>> {
             vec![[-45.0, -45.0], [0.0, 0.0], [40.0, -20.0]],
             LineStyle::solid(palette::BLUE),
         ))
-        .save(&out, "map_big")?;
+        .save(out, "map_big")?;
     eprintln!("large map: {:.2} s (SVG + PNG)", t0.elapsed().as_secs_f64());
 
     Ok(())

@@ -93,15 +93,12 @@ pub enum ConfigError {
     /// `[cost]` is invalid.
     #[error(transparent)]
     Cost(#[from] crate::cost::CostError),
-    /// `[trajectory]` is invalid.
+    /// A value is out of range (`[trajectory]`, `[mission]`, `[localization]`, ...).
     #[error(transparent)]
-    Trajectory(#[from] crate::traj::path::PathError),
+    Invalid(#[from] crate::param::InvalidParam),
     /// `[sensor]` is invalid.
     #[error(transparent)]
     Sensor(#[from] crate::sense::SenseError),
-    /// `[mission]` or `[localization]` is invalid.
-    #[error(transparent)]
-    Mission(#[from] crate::mission::MissionError),
     /// `[map]` is invalid.
     #[error(transparent)]
     Map(#[from] crate::map::MapError),

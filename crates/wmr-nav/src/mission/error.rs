@@ -38,9 +38,12 @@ pub enum MissionError {
     /// No two far-apart places with enough clearance for an automatic start and goal.
     #[error("no two free places with {0} m of clearance for an automatic start and goal")]
     NoRoom(f64),
+    /// The mission loop ended before the mission finished (a bug, reported rather than hidden).
+    #[error("the mission ended without a result")]
+    Unfinished,
     /// A bad parameter.
-    #[error("invalid mission parameter: {0}")]
-    Invalid(String),
+    #[error(transparent)]
+    Invalid(#[from] crate::param::InvalidParam),
     /// From the cost layer.
     #[error(transparent)]
     Cost(#[from] crate::cost::CostError),
@@ -53,9 +56,9 @@ pub enum MissionError {
     /// From the trajectory conversion.
     #[error(transparent)]
     Path(#[from] crate::traj::path::PathError),
-    /// From the range sensor's parameters.
+    /// A bad sensor parameter.
     #[error(transparent)]
-    Sense(#[from] crate::sense::SenseError),
+    Sensor(#[from] crate::sense::SenseError),
 }
 
 impl MissionError {

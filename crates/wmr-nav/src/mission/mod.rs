@@ -98,5 +98,5 @@ pub fn run(m: &Mission, mut progress: impl FnMut(f64)) -> Result<MissionResult, 
         }
         run.step()?;
     }
-    run.into_result().ok_or(MissionError::Invalid("the mission ended without a result".into()))
+    run.into_result().ok_or(MissionError::Unfinished)
 }

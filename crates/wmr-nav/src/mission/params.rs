@@ -2,8 +2,8 @@
 //! (`[localization]`).
 
 use super::obstacles::Shape;
-use super::MissionError;
 use crate::control::ControllerKind;
+use crate::param::{each, non_negative, positive, require, InvalidParam};
 use crate::sim::Scenario;
 use serde::{Deserialize, Serialize};
 
@@ -82,22 +82,14 @@ impl MissionParams {
     /// Checks every value.
     ///
     /// # Errors
-    /// [`MissionError::Invalid`] naming the first bad key and the rule it broke.
-    pub fn validate(&self) -> Result<(), MissionError> {
+    /// [`InvalidParam`] naming the first bad key and the rule it broke.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
         for s in &self.obstacles {
-            s.validate().map_err(MissionError::Invalid)?;
+            s.validate()?;
         }
-        for (name, v) in [
-            ("mission.goal_tolerance_m", self.goal_tolerance_m),
-            ("mission.max_tracking_error_m", self.max_tracking_error_m),
-            ("mission.auto_time_factor", self.auto_time_factor),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(MissionError::Invalid(format!(
-                    "{name} must be finite and positive, got {v}"
-                )));
-            }
-        }
+        positive("mission.goal_tolerance_m", self.goal_tolerance_m)?;
+        positive("mission.max_tracking_error_m", self.max_tracking_error_m)?;
+        positive("mission.auto_time_factor", self.auto_time_factor)?;
         for (name, v) in [
             ("mission.goal_speed_mps", self.goal_speed_mps),
             ("mission.max_time_s", self.max_time_s),
@@ -109,11 +101,7 @@ impl MissionParams {
             ("mission.safety_margin_m", self.safety_margin_m),
             ("mission.replan_reach_margin_m", self.replan_reach_margin_m),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(MissionError::Invalid(format!(
-                    "{name} must be finite and >= 0, got {v}"
-                )));
-            }
+            non_negative(name, v)?;
         }
         Ok(())
     }
@@ -166,33 +154,14 @@ impl LocalizationParams {
     /// Checks every value.
     ///
     /// # Errors
-    /// [`MissionError::Invalid`] naming the first bad key and the rule it broke.
-    pub fn validate(&self) -> Result<(), MissionError> {
-        let r = self.correction_radius_m;
-        if !(r.is_finite() && r > 0.0) {
-            return Err(MissionError::Invalid(format!(
-                "localization.correction_radius_m must be finite and positive, got {r}"
-            )));
-        }
-        if !(self.rearm_factor.is_finite() && self.rearm_factor >= 1.0) {
-            return Err(MissionError::Invalid(format!(
-                "localization.rearm_factor must be finite and >= 1, got {}",
-                self.rearm_factor
-            )));
-        }
-        if !(self.auto_spacing_m.is_finite() && self.auto_spacing_m >= 0.0) {
-            return Err(MissionError::Invalid(format!(
-                "localization.auto_spacing_m must be finite and >= 0, got {}",
-                self.auto_spacing_m
-            )));
-        }
+    /// [`InvalidParam`] naming the first bad key and the rule it broke.
+    pub fn validate(&self) -> Result<(), InvalidParam> {
+        positive("localization.correction_radius_m", self.correction_radius_m)?;
+        let f = self.rearm_factor;
+        require(f.is_finite() && f >= 1.0, "localization.rearm_factor", f, "finite and >= 1")?;
+        non_negative("localization.auto_spacing_m", self.auto_spacing_m)?;
         for kp in self.known_points.iter().flatten() {
-            if !(kp[0].is_finite() && kp[1].is_finite()) {
-                return Err(MissionError::Invalid(format!(
-                    "localization.known_points: ({}, {}) must have finite coordinates",
-                    kp[0], kp[1]
-                )));
-            }
+            each("localization.known_points", kp, f64::is_finite, "finite")?;
         }
         Ok(())
     }

@@ -355,5 +355,5 @@ fn validate(m: &Mission) -> Result<(), MissionError> {
         return Err(MissionError::world_mismatch(b, a));
     }
     m.params.validate()?;
-    m.localization.validate()
+    Ok(m.localization.validate()?)
 }
