@@ -424,14 +424,7 @@ struct DemoSummary {
 
 fn summary(ex1: &Example1, ex2: &Example2) -> DemoSummary {
     DemoSummary {
-        example1: ex1
-            .runs
-            .iter()
-            .map(|(t, _, _, log, m)| RunSummary {
-                trajectory: t.clone(),
-                ..RunSummary::new(log, *m, None)
-            })
-            .collect(),
+        example1: ex1.runs.iter().map(|(_, _, _, log, m)| RunSummary::new(log, *m, None)).collect(),
         example2: ex2
             .results
             .iter()

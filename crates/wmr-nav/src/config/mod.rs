@@ -96,9 +96,6 @@ pub enum ConfigError {
     /// A value is out of range (`[trajectory]`, `[mission]`, `[localization]`, ...).
     #[error(transparent)]
     Invalid(#[from] crate::param::InvalidParam),
-    /// `[sensor]` is invalid.
-    #[error(transparent)]
-    Sensor(#[from] crate::sense::SenseError),
     /// `[map]` is invalid.
     #[error(transparent)]
     Map(#[from] crate::map::MapError),
@@ -143,7 +140,7 @@ impl Config {
         self.cost.validate()?;
         self.track().validate()?;
         self.trajectory.validate()?;
-        crate::sense::RangeSensor::new(self.sensor)?;
+        self.sensor.validate()?;
         self.mission.validate()?;
         self.localization.validate()?;
         Ok(())

@@ -3,6 +3,7 @@
 
 use super::events::StopReason;
 use super::state::MissionRun;
+use crate::geom::distance;
 use crate::traj::Trajectory;
 
 impl MissionRun {
@@ -12,7 +13,7 @@ impl MissionRun {
         let now = self.sim.time();
         let state = self.sim.true_state();
         let (v, omega) = (state.v, state.omega);
-        let goal_distance_m = (pos[0] - self.m.goal[0]).hypot(pos[1] - self.m.goal[1]);
+        let goal_distance_m = distance(pos, self.m.goal);
         let ended = self.active.as_ref().is_some_and(|a| now - a.t0 >= a.traj.duration());
         if self.stopped.is_none() && ended {
             if goal_distance_m <= p.goal_tolerance_m && v.abs() < p.goal_speed_mps {

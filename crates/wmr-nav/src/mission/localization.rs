@@ -4,7 +4,7 @@
 use super::events::Event;
 use super::params::LocalizationParams;
 use super::state::MissionRun;
-use crate::geom::Pose;
+use crate::geom::{distance, Pose};
 
 /// Which known points can correct the odometry, and the periodic fixes so far.
 #[derive(Debug, Clone)]
@@ -53,10 +53,9 @@ impl MissionRun {
     /// since, so the correction is the true pose of that moment.
     pub(super) fn localize(&mut self, pos: [f64; 2], events: &mut Vec<Event>) {
         let fix_pose = self.log.records.last().map_or_else(|| self.sim.true_pose(), |r| r.pose);
-        let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
         for i in 0..self.loc.known_points.len() {
             let kp = self.loc.known_points[i];
-            let d = dist(pos, kp);
+            let d = distance(pos, kp);
             if self.loc.armed[i] && d < self.loc.radius {
                 self.correct(fix_pose, kp, events);
                 self.loc.armed[i] = false;

@@ -7,6 +7,7 @@ use super::result::PlannedPath;
 use super::state::{MissionRun, Stop};
 use super::{Mission, MissionError};
 use crate::cost::CostLayer;
+use crate::geom::distance;
 use crate::map::{Cell, Occupancy, OccupancyGrid};
 use crate::sim::Simulator;
 use crate::traj::path::{from_path_with_initial_state, StartState};
@@ -176,18 +177,17 @@ fn trajectory_passes_near(active: &Active, t: f64, points: &[[f64; 2]], reach: f
     if points.is_empty() {
         return false;
     }
-    let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
     let samples = active.traj.samples();
     let t_rel = t - active.t0 + active.traj.start_time();
     let from = samples.partition_point(|s| s.t < t_rel);
     let mut last: Option<[f64; 2]> = None;
     for s in &samples[from..] {
         let q = [s.x, s.y];
-        if last.is_some_and(|l| dist(l, q) < NEAR_CHECK_SPACING_M) {
+        if last.is_some_and(|l| distance(l, q) < NEAR_CHECK_SPACING_M) {
             continue;
         }
         last = Some(q);
-        if points.iter().any(|p| dist(*p, q) < reach) {
+        if points.iter().any(|p| distance(*p, q) < reach) {
             return true;
         }
     }

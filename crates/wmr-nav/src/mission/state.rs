@@ -12,7 +12,7 @@ use super::replan::{build_trajectory, cell_centres, Active};
 use super::result::{MissionResult, PlannedPath};
 use super::{Mission, MissionError};
 use crate::cost::CostLayer;
-use crate::geom::Pose;
+use crate::geom::{distance, Pose};
 use crate::map::{Occupancy, OccupancyGrid};
 use crate::metrics::Metrics;
 use crate::plan::DStarLite;
@@ -180,7 +180,7 @@ impl MissionRun {
         let traj = build_trajectory(&self.m, &self.layer, &path, &self.sim)?;
         let mut points: Vec<[f64; 2]> = Vec::new();
         for s in traj.samples() {
-            if points.last().is_none_or(|l| (l[0] - s.x).hypot(l[1] - s.y) >= 0.05) {
+            if points.last().is_none_or(|&l| distance(l, [s.x, s.y]) >= 0.05) {
                 points.push([s.x, s.y]);
             }
         }
@@ -212,7 +212,7 @@ impl MissionRun {
         self.k += 1;
         let truth = self.sim.true_pose();
         let pos = truth.position();
-        self.tally.distance_m += (pos[0] - self.last_pos[0]).hypot(pos[1] - self.last_pos[1]);
+        self.tally.distance_m += distance(pos, self.last_pos);
         self.last_pos = pos;
         self.check_safety(t, truth, err, &mut events);
         self.localize(pos, &mut events);
@@ -285,7 +285,7 @@ impl MissionRun {
             replans: tally.replans,
             distance_m: tally.distance_m,
             time_s: self.sim.time(),
-            final_goal_distance_m: (self.last_pos[0] - goal[0]).hypot(self.last_pos[1] - goal[1]),
+            final_goal_distance_m: distance(self.last_pos, goal),
             paths: tally.paths,
             planning_ms: tally.planning_ms,
             known_points: self.loc.points_in_force(),
@@ -311,7 +311,7 @@ impl MissionRun {
             replans: 0,
             distance_m: 0.0,
             time_s: 0.0,
-            final_goal_distance_m: (s[0] - g[0]).hypot(s[1] - g[1]),
+            final_goal_distance_m: distance(s, g),
             paths: Vec::new(),
             planning_ms: tally.planning_ms,
             known_points: Vec::new(),
