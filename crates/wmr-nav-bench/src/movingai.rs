@@ -1,11 +1,22 @@
 //! Moving AI scenarios on our planner graph: uniform octile costs, the check that a scenario lies
-//! on its map, and the rule by which a found cost matches a scenario's optimal length. Shared by
-//! the planner benchmark and `wmr-nav scen`.
+//! on its map, the rule by which a found cost matches a scenario's optimal length, and a parallel
+//! solver. Shared by the planner benchmark and `wmr-nav scen`.
 
 use crate::BenchError;
+use rayon::prelude::*;
 use wmr_nav::cost::CostMap;
 use wmr_nav::map::movingai::Scenario;
 use wmr_nav::map::{Occupancy, OccupancyGrid};
+use wmr_nav::plan::{astar, DStarLite};
+
+/// Which planner solves the scenarios.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Solver {
+    /// The improved D* Lite, first plan (a planner per worker thread, reset per scenario).
+    DStarLite,
+    /// The one-shot A* (the oracle).
+    AStar,
+}
 
 /// Whether a found cost matches a scenario's optimal length: `|found - optimal| <= 1e-4 *
 /// max(1, optimal)`; a negative optimal length means "no path exists" and matches only if none
@@ -43,6 +54,52 @@ pub fn check_scenarios(grid: &OccupancyGrid, scens: &[Scenario]) -> Result<(), B
         }
     }
     Ok(())
+}
+
+/// Result of one scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solved {
+    /// Cost found, `None` if no path.
+    pub found: Option<f64>,
+    /// Nodes expanded.
+    pub expansions: u64,
+}
+
+/// Solves the scenarios (in parallel) with the chosen planner.
+///
+/// The scenarios must lie on the map ([`check_scenarios`]).
+pub fn solve_all(costs: &CostMap, scens: &[Scenario], solver: Solver) -> Vec<Solved> {
+    let idx = |(x, y): (usize, usize)| costs.index(x, y);
+    match solver {
+        Solver::AStar => scens
+            .par_iter()
+            .map(|s| {
+                let r = astar(costs, idx(s.start), idx(s.goal)).expect("checked on the map");
+                Solved { found: r.found.map(|(_, c)| c), expansions: r.expansions }
+            })
+            .collect(),
+        Solver::DStarLite => scens
+            .par_iter()
+            .map_init(
+                || None::<DStarLite>,
+                |slot, s| {
+                    let (st, gl) = (idx(s.start), idx(s.goal));
+                    let p = match slot {
+                        Some(p) => {
+                            p.reset(st, gl).expect("checked on the map");
+                            p
+                        }
+                        None => slot.insert(
+                            DStarLite::new(costs.clone(), st, gl).expect("checked on the map"),
+                        ),
+                    };
+                    let before = p.stats().expansions;
+                    let found = p.compute().then(|| p.cost());
+                    Solved { found, expansions: p.stats().expansions - before }
+                },
+            )
+            .collect(),
+    }
 }
 
 #[cfg(test)]

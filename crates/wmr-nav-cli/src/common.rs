@@ -162,20 +162,6 @@ pub fn parse_point(s: &str, what: &str, allow_theta: bool) -> anyhow::Result<Vec
         .collect()
 }
 
-/// Writes `bytes` to `path` atomically (temporary file in the same folder, fsync, rename), so an
-/// interrupted run leaves no half-written file.
-pub fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
-    wmr_nav_report::write_file(path, bytes)?;
-    Ok(())
-}
-
-/// Writes a run's log as CSV (header [`wmr_nav::sim::Log::header`], one row per controller
-/// sample) with the report crate's CSV writer, atomically.
-pub fn write_log(path: &std::path::Path, log: &wmr_nav::sim::Log) -> anyhow::Result<()> {
-    wmr_nav_report::write_csv(path, log.header(), log.rows())?;
-    Ok(())
-}
-
 /// The configuration: `--config FILE` (read and validated) or the defaults, with `--seed`
 /// merged in.
 pub fn load_config(g: &GlobalArgs) -> anyhow::Result<Config> {

@@ -4,7 +4,6 @@
 #[macro_use]
 mod common;
 mod cmd;
-mod figures;
 mod mission_spec;
 
 use clap::{Parser, Subcommand};

@@ -33,6 +33,9 @@ pub enum ReportError {
     /// Encoding an image as PNG failed.
     #[error("PNG encoding failed: {0}")]
     Png(String),
+    /// Serialising JSON failed.
+    #[error("JSON encoding failed: {0}")]
+    Json(#[from] serde_json::Error),
     /// Serialising CSV failed.
     #[error("CSV encoding failed: {0}")]
     Csv(String),

@@ -76,7 +76,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
     let summary = r.summary();
     if let Some(dir) = &a.out {
-        crate::figures::mission_outputs(dir, &m, &r, &summary)?;
+        wmr_nav_report::figures::mission_outputs(dir, &m, &r, &summary)?;
     }
     if g.json {
         outln!("{}", serde_json::to_string(&summary)?);

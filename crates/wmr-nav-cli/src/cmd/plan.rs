@@ -203,5 +203,5 @@ fn write_outputs(
         }
     });
     wmr_nav_report::write_csv(dir.join("path.csv"), &header, rows)?;
-    crate::figures::plan_figures(dir, grid, layer, cells)
+    Ok(wmr_nav_report::figures::plan_figures(dir, grid, layer, cells)?)
 }

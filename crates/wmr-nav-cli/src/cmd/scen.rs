@@ -6,15 +6,13 @@
 
 use crate::common::GlobalArgs;
 use anyhow::Context;
-use rayon::prelude::*;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use wmr_nav::cost::CostMap;
 use wmr_nav::map::movingai::{self, Scenario};
-use wmr_nav::plan::{astar, DStarLite};
-// The match rule, uniform costs and the on-map check are shared with the planner benchmark.
-use wmr_nav_bench::movingai::{check_scenarios, matches, uniform_costs};
+// The match rule, uniform costs, the on-map check and the solver are shared with the planner
+// benchmark.
+use wmr_nav_bench::movingai::{check_scenarios, matches, solve_all, uniform_costs, Solved, Solver};
 
 /// Which planner solves the scenarios.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -23,6 +21,15 @@ pub enum Algo {
     DstarLite,
     /// Our one-shot A* (the oracle).
     Astar,
+}
+
+impl From<Algo> for Solver {
+    fn from(a: Algo) -> Solver {
+        match a {
+            Algo::DstarLite => Solver::DStarLite,
+            Algo::Astar => Solver::AStar,
+        }
+    }
 }
 
 /// Arguments of `wmr-nav scen`.
@@ -35,50 +42,6 @@ pub struct Args {
     /// The planner.
     #[arg(long, value_enum, default_value = "dstar-lite")]
     pub algo: Algo,
-}
-
-/// Result of one scenario.
-#[derive(Debug, Clone, Copy)]
-pub struct Solved {
-    /// Cost found, `None` if no path.
-    pub found: Option<f64>,
-    /// Nodes expanded.
-    pub expansions: u64,
-}
-
-/// Solves the scenarios (in parallel) with the chosen planner.
-pub fn solve_all(costs: &CostMap, scens: &[Scenario], algo: Algo) -> Vec<Solved> {
-    let idx = |(x, y): (usize, usize)| costs.index(x, y);
-    match algo {
-        Algo::Astar => scens
-            .par_iter()
-            .map(|s| {
-                let r = astar(costs, idx(s.start), idx(s.goal)).expect("checked on the map");
-                Solved { found: r.found.map(|(_, c)| c), expansions: r.expansions }
-            })
-            .collect(),
-        Algo::DstarLite => scens
-            .par_iter()
-            .map_init(
-                || None::<DStarLite>,
-                |slot, s| {
-                    let (st, gl) = (idx(s.start), idx(s.goal));
-                    let p = match slot {
-                        Some(p) => {
-                            p.reset(st, gl).expect("checked on the map");
-                            p
-                        }
-                        None => slot.insert(
-                            DStarLite::new(costs.clone(), st, gl).expect("checked on the map"),
-                        ),
-                    };
-                    let before = p.stats().expansions;
-                    let found = p.compute().then(|| p.cost());
-                    Solved { found, expansions: p.stats().expansions - before }
-                },
-            )
-            .collect(),
-    }
 }
 
 /// Runs the command.
@@ -111,7 +74,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     check_scenarios(&grid, &scens)?;
     let costs = uniform_costs(&grid);
     let t0 = Instant::now();
-    let solved = solve_all(&costs, &scens, a.algo);
+    let solved = solve_all(&costs, &scens, a.algo.into());
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;
     let mismatched: Vec<(&Scenario, &Solved)> =
         scens.iter().zip(&solved).filter(|(s, r)| !matches(s.optimal, r.found)).collect();

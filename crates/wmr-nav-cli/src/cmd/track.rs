@@ -1,7 +1,6 @@
 //! `wmr-nav track`: tracks a reference trajectory in simulation and reports the metrics.
 
 use crate::common::GlobalArgs;
-use crate::figures;
 use anyhow::Context;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -57,36 +56,7 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let summary = RunSummary::new(&log, m, Some(cfg.sim.seed));
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        crate::common::write_log(&dir.join("log.csv"), &log)?;
-        crate::common::write_atomic(
-            &dir.join("summary.json"),
-            serde_json::to_string_pretty(&summary)?.as_bytes(),
-        )?;
-        let runs = [(log.controller.as_str(), &log)];
-        let what = format!("{} / {} / {}", log.trajectory, log.scenario, log.controller);
-        figures::save(
-            &figures::paths_figure(&format!("Reference and actual path ({what})"), &runs),
-            dir,
-            "paths",
-        )?;
-        figures::save(
-            &figures::errors_figure(&format!("Tracking errors ({what})"), &runs),
-            dir,
-            "errors",
-        )?;
-        figures::save(
-            &figures::velocities_figure(&format!("Velocities ({what})"), &runs),
-            dir,
-            "velocities",
-        )?;
-        figures::save(
-            &figures::commands_figure(&format!("Commands ({what})"), &log),
-            dir,
-            "commands",
-        )?;
-        if let Some(f) = figures::adaptive_figure(&format!("Adaptive parameters ({what})"), &log) {
-            figures::save(&f, dir, "adaptive")?;
-        }
+        wmr_nav_report::figures::track_outputs(dir, &log, &summary)?;
     }
     if g.json {
         outln!("{}", serde_json::to_string(&summary)?);

@@ -1,20 +1,21 @@
-//! Figures and output files the commands write (drawing comes from `wmr-nav-report`): the map
-//! with paths (Figs. 14-15), reference vs actual path (Fig. 7), errors (Figs. 9, 16), velocities
-//! (Figs. 10, 17), commands and adaptive parameters.
+//! The figures and output folders of wmr-nav's results: the map with paths (Figs. 14-15),
+//! reference vs actual path (Fig. 7), errors (Figs. 9, 16), velocities (Figs. 10, 17), commands
+//! and adaptive parameters; and the files `plan`, `track` and `navigate` write with `--out`.
 
-use anyhow::Context;
+use crate::{
+    palette, CellShade, Colormap, Figure, LineStyle, MapPath, MapPlot, MapRaster, Marker,
+    MarkerShape, Obstacle, Panel, PointMark, ScalarField, Series, StackedTimePlot, XyPlot,
+};
+use crate::{write_csv, write_file, Result};
+use serde::Serialize;
 use std::path::Path;
 use wmr_nav::cost::CostLayer;
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
 use wmr_nav::mission::{Mission, MissionResult, Shape};
 use wmr_nav::sim::Log;
-use wmr_nav_report::{
-    palette, CellShade, Colormap, Figure, LineStyle, MapPath, MapPlot, MapRaster, Marker,
-    MarkerShape, Obstacle, Panel, PointMark, ScalarField, Series, StackedTimePlot, XyPlot,
-};
 
 /// The grid as a raster to draw.
-pub fn raster(grid: &OccupancyGrid) -> anyhow::Result<MapRaster> {
+pub fn raster(grid: &OccupancyGrid) -> Result<MapRaster> {
     let cells = grid
         .cells()
         .iter()
@@ -24,7 +25,7 @@ pub fn raster(grid: &OccupancyGrid) -> anyhow::Result<MapRaster> {
             Occupancy::Unknown => CellShade::Unknown,
         })
         .collect();
-    Ok(MapRaster::new(grid.width(), grid.height(), grid.resolution(), grid.origin(), cells)?)
+    MapRaster::new(grid.width(), grid.height(), grid.resolution(), grid.origin(), cells)
 }
 
 /// The part of the map worth drawing: the bounding box of its known (free or occupied) cells,
@@ -51,9 +52,19 @@ pub fn known_view(grid: &OccupancyGrid) -> Option<([f64; 2], [f64; 2])> {
 }
 
 /// Saves a figure as `<stem>.svg` and `<stem>.png` in `dir`.
-pub fn save(fig: &dyn Figure, dir: &Path, stem: &str) -> anyhow::Result<()> {
-    fig.save(dir, stem).with_context(|| format!("figure {stem}"))?;
+pub fn save(fig: &dyn Figure, dir: &Path, stem: &str) -> Result<()> {
+    fig.save(dir, stem)?;
     Ok(())
+}
+
+/// Writes a run's log as CSV (header [`Log::header`], one row per controller sample), atomically.
+pub fn write_log(path: &Path, log: &Log) -> Result<()> {
+    write_csv(path, log.header(), log.rows())
+}
+
+/// Writes `value` as pretty JSON to `path`, atomically.
+pub fn write_json(path: &Path, value: &impl Serialize) -> Result<()> {
+    write_file(path, serde_json::to_string_pretty(value)?.as_bytes())
 }
 
 /// The map with a path, and the cost layer, of `wmr-nav plan --out`.
@@ -62,7 +73,7 @@ pub fn plan_figures(
     grid: &OccupancyGrid,
     layer: &CostLayer,
     cells: &[Cell],
-) -> anyhow::Result<()> {
+) -> Result<()> {
     let pts: Vec<[f64; 2]> = cells.iter().map(|&c| grid.cell_to_world(c)).collect();
     let mut map = MapPlot::new("Planned path", raster(grid)?).with_path(MapPath::new(
         "path",
@@ -200,7 +211,7 @@ pub fn adaptive_figure(title: &str, log: &Log) -> Option<StackedTimePlot> {
 
 /// The map of a mission (Figs. 14-15): the world, the obstacles the map did not show, the first
 /// plan, the replanned paths, the actual trajectory, start, goal and the correction points.
-pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> anyhow::Result<MapPlot> {
+pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> Result<MapPlot> {
     let mut plot = MapPlot::new(title, raster(&m.map)?);
     for s in &m.params.obstacles {
         plot = plot.with_obstacle(match *s {
@@ -239,16 +250,31 @@ pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> anyhow::Resul
     Ok(plot)
 }
 
-/// `log.csv`, `summary.json` and the figures of a mission.
+/// `log.csv`, `summary.json` and the figures of one tracking run (`wmr-nav track --out`).
+pub fn track_outputs(dir: &Path, log: &Log, summary: &impl Serialize) -> Result<()> {
+    write_log(&dir.join("log.csv"), log)?;
+    write_json(&dir.join("summary.json"), summary)?;
+    let runs = [(log.controller.as_str(), log)];
+    let what = format!("{} / {} / {}", log.trajectory, log.scenario, log.controller);
+    save(&paths_figure(&format!("Reference and actual path ({what})"), &runs), dir, "paths")?;
+    save(&errors_figure(&format!("Tracking errors ({what})"), &runs), dir, "errors")?;
+    save(&velocities_figure(&format!("Velocities ({what})"), &runs), dir, "velocities")?;
+    save(&commands_figure(&format!("Commands ({what})"), log), dir, "commands")?;
+    if let Some(f) = adaptive_figure(&format!("Adaptive parameters ({what})"), log) {
+        save(&f, dir, "adaptive")?;
+    }
+    Ok(())
+}
+
+/// `log.csv`, `summary.json` and the figures of a mission (`wmr-nav navigate --out`).
 pub fn mission_outputs(
     dir: &Path,
     m: &Mission,
     r: &MissionResult,
-    summary: &wmr_nav::mission::MissionSummary,
-) -> anyhow::Result<()> {
-    crate::common::write_log(&dir.join("log.csv"), &r.log)?;
-    let json = serde_json::to_string_pretty(summary)?;
-    crate::common::write_atomic(&dir.join("summary.json"), json.as_bytes())?;
+    summary: &impl Serialize,
+) -> Result<()> {
+    write_log(&dir.join("log.csv"), &r.log)?;
+    write_json(&dir.join("summary.json"), summary)?;
     let runs = [(r.log.controller.as_str(), &r.log)];
     save(&mission_map(m, r, "Navigation: planned, replanned and actual paths")?, dir, "map")?;
     save(&errors_figure("Tracking errors (reference - actual)", &runs), dir, "errors")?;
