@@ -2,7 +2,8 @@
 //! model is the controller's initial one, so a good estimate stays where it started).
 //!
 //! Regression: with adaptation resumed right after a saturated command, every rate-limited turn
-//! pulled B-hat_22 down (to 0.86 of 1/k2 here, 0.75 on willow-full, where a turn then overshot
+//! pulled B-hat_22 down (to 0.94 of 1/k2 on the hallways-only floor, 0.86 on the earlier floor
+//! with rooms, 0.75 on willow-full, where a turn then overshot
 //! into a heading oscillation). Adaptation now stays frozen for `saturation_hold` after a
 //! saturated command; the test also runs the mission without the hold to show it can tell.
 
@@ -44,8 +45,10 @@ fn estimates_do_not_drift_through_the_mission() {
     let dir = tempfile::tempdir().unwrap();
     for config in [String::new(), SATURATING.to_string()] {
         let (lo, hi) = b22_range(dir.path(), &config);
+        eprintln!("B-hat_22 in [{:.4}, {:.4}] of the true value", lo / B22, hi / B22);
         assert!(lo > 0.97 * B22 && hi < 1.03 * B22, "B-hat_22 in [{lo}, {hi}], true {B22}");
     }
     let (lo, _) = b22_range(dir.path(), &format!("{SATURATING}[tsk]\nsaturation_hold = 0.0\n"));
-    assert!(lo < 0.9 * B22, "without the hold B-hat_22 stays above {lo}: the test cannot tell");
+    eprintln!("without the hold: B-hat_22 down to {:.4} of the true value", lo / B22);
+    assert!(lo < 0.95 * B22, "without the hold B-hat_22 stays above {lo}: the test cannot tell");
 }

@@ -292,7 +292,7 @@ fn example2_section(ex2: &Example2, tsk: Option<&MissionResult>) -> Result<Secti
         ex2.name
     ));
     if let Some(r) = tsk {
-        s2 = s2.figure(&figures::mission_map(&ex2.mission, r, "Planned, replanned and actual paths (TSK)")?, "The map the robot knows, the obstacles it discovers (orange), the first plan, every replanned path and the actual (ground-truth) trajectory, like Figs. 14-15.")?;
+        s2 = s2.figure(&figures::mission_map(&ex2.mission, r, "Planned, replanned and actual paths (TSK)")?, "The map the robot knows, the obstacles it discovers (orange), the first plan, every replanned path, the actual (ground-truth) trajectory and the odometry's estimate (dashed; the paper's blue line, recorded from the code wheel), like Figs. 14-15. The robot decides on its estimate; the true pose is only evaluated.")?;
     }
     let runs = ex2.logs();
     s2 = s2.figure(&figures::errors_figure("Tracking errors during the mission", &runs), "e_x, e_y, e_θ against the reference in force (reference minus ground truth), like Fig. 16; a replan restarts the reference at the robot's estimated pose.")?;

@@ -107,7 +107,8 @@ fn col(log: &Log, name: &str) -> Vec<f64> {
     log.column(name).unwrap_or_default()
 }
 
-/// Reference vs actual path (Fig. 7), several runs over one reference.
+/// Reference vs actual path (Fig. 7), several runs over one reference; for a single run also its
+/// odometry estimate (the paper's line "recorded from the code wheel").
 pub fn paths_figure(title: &str, runs: &[(&str, &Log)]) -> XyPlot {
     let mut p = XyPlot::new(title);
     if let Some((_, log)) = runs.first() {
@@ -123,6 +124,11 @@ pub fn paths_figure(title: &str, runs: &[(&str, &Log)]) -> XyPlot {
         let a: Vec<[f64; 2]> = log.records.iter().map(|r| r.pose.position()).collect();
         p = p
             .with_series(Series::from_points(*name, &a).style(LineStyle::solid(palette::color(i))));
+    }
+    if let [(name, log)] = runs {
+        let o: Vec<[f64; 2]> = log.records.iter().map(|r| r.est_pose.position()).collect();
+        let label = format!("{name}: odometry estimate");
+        p = p.with_series(Series::from_points(label, &o).style(LineStyle::dashed(palette::SKY)));
     }
     p
 }
@@ -210,7 +216,9 @@ pub fn adaptive_figure(title: &str, log: &Log) -> Option<StackedTimePlot> {
 }
 
 /// The map of a mission (Figs. 14-15): the world, the obstacles the map did not show, the first
-/// plan, the replanned paths, the actual trajectory, start, goal and the correction points.
+/// plan, the replanned paths, the actual trajectory (ground truth) and the odometry's estimate
+/// (the paper's blue line, "recorded from the code wheel"), start, goal and the correction
+/// points.
 pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> Result<MapPlot> {
     let mut plot = MapPlot::new(title, raster(&m.map)?);
     for s in &m.params.obstacles {
@@ -228,11 +236,17 @@ pub fn mission_map(m: &Mission, r: &MissionResult, title: &str) -> Result<MapPlo
         plot = plot.with_path(MapPath::new(label, p.points.clone(), style));
     }
     let actual: Vec<[f64; 2]> = r.log.records.iter().map(|x| x.pose.position()).collect();
+    let odometry: Vec<[f64; 2]> = r.log.records.iter().map(|x| x.est_pose.position()).collect();
     plot = plot
         .with_path(MapPath::new(
-            "actual trajectory",
+            "actual trajectory (ground truth)",
             actual,
             LineStyle::solid(palette::BLUE).width(2),
+        ))
+        .with_path(MapPath::new(
+            "odometry estimate (code wheel)",
+            odometry,
+            LineStyle::dashed(palette::SKY).width(2),
         ))
         .with_point(PointMark::new("start", m.start, Marker::start()))
         .with_point(PointMark::new(

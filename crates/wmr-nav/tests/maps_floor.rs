@@ -1,5 +1,5 @@
-//! The built-in floor `builtin:floor`: size, walls, hallway widths, loop length, rooms with doors,
-//! and the named points the navigation demo uses.
+//! The built-in floor `builtin:floor`: size, walls, hallway widths, loop length, only the
+//! hallways passable, and the named points the navigation demo uses.
 
 use std::collections::VecDeque;
 use wmr_nav::cost::{band::OFF_BAND, build, CostParams, FREE};
@@ -66,7 +66,7 @@ fn size_walls_and_determinism() {
         assert!(!free(&g, 0, r) && !free(&g, 99, r), "outer wall open at row {r}");
     }
     assert!(g.cells().iter().all(|&o| o != Occupancy::Unknown));
-    // Everything free is reachable: every room has a door.
+    // Everything free is one connected ring of hallways.
     assert_eq!(components(&g), 1);
 }
 
@@ -82,7 +82,7 @@ fn hallways_are_200_and_160_cm_wide() {
             }
         }
         // Across the hallway, the free run between the walls is exactly its width, wherever no
-        // door or junction opens the wall.
+        // junction opens the wall.
         let across_rows = (hw.max[0] - hw.min[0]) > (hw.max[1] - hw.min[1]);
         let mut runs = Vec::new();
         if across_rows {
@@ -117,10 +117,11 @@ fn hallways_are_200_and_160_cm_wide() {
 }
 
 #[test]
-fn hallway_loop_is_long_and_rooms_hang_off_it() {
+fn hallway_loop_is_long_and_only_the_hallways_are_passable() {
     let g = floor();
-    // Around the ring through the four known points (south, east, north, west legs).
-    let k: Vec<Cell> = FLOOR_KNOWN_POINTS.iter().map(|&p| g.world_to_cell(p).unwrap()).collect();
+    // Around the ring through its four corners (south, east, north, west legs), in the band.
+    let corners = [[3.8, 3.8], [36.2, 3.8], [36.2, 21.0], [3.8, 21.0]];
+    let k: Vec<Cell> = corners.iter().map(|&p| g.world_to_cell(p).unwrap()).collect();
     let mut total = 0.0;
     for i in 0..4 {
         let d = bfs(&g, k[i])[g.index(k[(i + 1) % 4])];
@@ -128,19 +129,29 @@ fn hallway_loop_is_long_and_rooms_hang_off_it() {
         total += d as f64 * 0.4;
     }
     assert!(total >= 60.0, "hallway loop {total} m");
-    // With the hallways walled off, the free space falls apart into the 32 rooms (each with its
-    // door), none of them joined to another.
+    // With the hallways walled off, nothing free is left: the rest of the floor is obstacle.
     let mut walled = g.clone();
+    let mut hallway_cells = 0;
     for hw in FLOOR_HALLWAYS {
         let c0 = g.world_to_cell([hw.min[0] + 0.01, hw.max[1] - 0.01]).unwrap();
         let c1 = g.world_to_cell([hw.max[0] - 0.01, hw.min[1] + 0.01]).unwrap();
         for row in c0.row..=c1.row {
             for col in c0.col..=c1.col {
+                hallway_cells += usize::from(walled.get(Cell::new(col, row)) == Occupancy::Free);
                 walled.set(Cell::new(col, row), Occupancy::Occupied);
             }
         }
     }
-    assert_eq!(components(&walled), 32);
+    assert_eq!(components(&walled), 0);
+    let free_cells = g.cells().iter().filter(|&&o| o == Occupancy::Free).count();
+    assert_eq!(free_cells, hallway_cells);
+    // The known points lie on the default route, in order along it.
+    let from_start = bfs(&g, g.world_to_cell(FLOOR_START).unwrap());
+    let d: Vec<usize> = FLOOR_KNOWN_POINTS
+        .iter()
+        .map(|&p| from_start[g.index(g.world_to_cell(p).unwrap())])
+        .collect();
+    assert!(d.windows(2).all(|w| w[0] < w[1]), "{d:?}");
 }
 
 #[test]

@@ -1,14 +1,51 @@
-//! The floor missions give the numbers recorded before the mission moved into the library (and
-//! became a stepped state machine): `navigate --map builtin:floor` and the three Example 2 runs of
-//! `demo`, recorded by the command line of that version (timings left out).
+//! The floor missions give the recorded numbers: `navigate --map builtin:floor` and the three
+//! Example 2 runs of `demo` (timings left out). A regression guard: any change of a mission's
+//! behaviour shows here. The recording was first made by the command line before the mission
+//! moved into the library, and matched it; it was made anew when the robot's decisions moved onto
+//! its estimate (the robot/world boundary, the hallways-only floor with its four known points).
+//! To record again after an intended change, run the tests with `WMR_NAV_RECORD=1` and say why
+//! in the commit.
 
 use serde_json::Value;
 use wmr_nav::config::Config;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::mission::{self, MissionBuilder, Site};
 
+const RECORDING: &str = "tests/data/floor_missions.json";
+
 fn recorded() -> Value {
     serde_json::from_str(include_str!("data/floor_missions.json")).unwrap()
+}
+
+/// The summary without its timings (planning times differ from run to run).
+fn without_timings(v: Value) -> Value {
+    match v {
+        Value::Object(m) => Value::Object(
+            m.into_iter()
+                .filter(|(k, _)| k != "planning_ms")
+                .map(|(k, v)| (k, without_timings(v)))
+                .collect(),
+        ),
+        Value::Array(a) => Value::Array(a.into_iter().map(without_timings).collect()),
+        v => v,
+    }
+}
+
+/// With `WMR_NAV_RECORD` set, writes `got` as the recording of `key` instead of comparing.
+fn check(key: &str, got: Value) {
+    if std::env::var_os("WMR_NAV_RECORD").is_some() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORDING);
+        let mut all: serde_json::Map<String, Value> = std::fs::read_to_string(&path)
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok())
+            .unwrap_or_default();
+        all.insert(key.to_string(), without_timings(got));
+        let text = serde_json::to_string_pretty(&Value::Object(all)).unwrap();
+        std::fs::write(&path, text + "\n").unwrap();
+        eprintln!("recorded {key} into {RECORDING}");
+        return;
+    }
+    assert_same(key, &recorded()[key], &got);
 }
 
 /// Every recorded field of `want` is in `got` with the same value (numbers to 1e-12 relative,
@@ -46,8 +83,7 @@ fn summary(config: &Config, example2: bool) -> Value {
 
 #[test]
 fn navigate_on_the_floor_matches_the_recording() {
-    let want = &recorded()["navigate_floor_tsk"];
-    assert_same("navigate", want, &summary(&Config::default(), false));
+    check("navigate_floor_tsk", summary(&Config::default(), false));
 }
 
 #[test]
@@ -55,7 +91,6 @@ fn example2_on_the_floor_matches_the_recording_for_every_controller() {
     for k in ControllerKind::ALL {
         let mut config = Config::default();
         config.mission.controller = k;
-        let want = &recorded()[format!("example2_floor_{}", k.name())];
-        assert_same(&format!("example2 {}", k.name()), want, &summary(&config, true));
+        check(&format!("example2_floor_{}", k.name()), summary(&config, true));
     }
 }

@@ -10,9 +10,8 @@
 //!   west and east ones 4 cells (1.6 m), and a 4-cell cross hallway joins south and north in the
 //!   middle. The ring's centre line is about 97 m long (well over the 60 m asked for); see
 //!   [`FLOOR_HALLWAYS`] for the rectangles.
-//! - Rooms all round: a strip of rooms outside the ring on each side and two rows of rooms inside
-//!   each half of the ring. Each room is free space behind a one-cell wall with a single door
-//!   3 cells (1.2 m) wide onto a hallway, so rooms are dead ends and never shortcuts.
+//! - Only the hallways are passable; everything else is obstacle, as the paper's Example 2 says
+//!   ("only the hallways are designed to be passable and other areas are regarded as obstacles").
 //! - Named points ([`FLOOR_START`], [`FLOOR_GOAL`], [`FLOOR_KNOWN_POINTS`]) at cell centres in
 //!   the preferred band (second ring from the walls, clearance 0.6 m), for the navigation demo.
 //!
@@ -77,15 +76,18 @@ const fn centre(col: usize, j: usize) -> [f64; 2] {
 pub const FLOOR_START: [f64; 2] = centre(20, 9);
 /// Suggested goal, m: the north hallway's eastern part, in the preferred band.
 pub const FLOOR_GOAL: [f64; 2] = centre(80, 52);
-/// Four known points for odometry correction, m, one near each corner of the hallway ring, in
-/// the preferred band: south-west, south-east, north-east, north-west.
+/// The four known points where the odometry is corrected, m, as the paper's four (Fig. 11),
+/// along the default route from [`FLOOR_START`] to [`FLOOR_GOAL`] (east along the south hallway,
+/// north through the cross hallway, east along the north hallway), in the preferred band: the
+/// south hallway, the two junctions of the cross hallway, and the north hallway. The paper's
+/// text does not give their positions; these are ours.
 pub const FLOOR_KNOWN_POINTS: [[f64; 2]; 4] =
-    [centre(9, 9), centre(90, 9), centre(90, 52), centre(9, 52)];
+    [centre(35, 9), centre(50, 9), centre(50, 52), centre(65, 52)];
 
 /// A named point of the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FloorPoint {
-    /// Name (`start`, `goal`, `known_sw`, `known_se`, `known_ne`, `known_nw`).
+    /// Name (`start`, `goal`, `known_1` .. `known_4`).
     pub name: &'static str,
     /// World position, m.
     pub xy: [f64; 2],
@@ -97,61 +99,11 @@ pub fn floor_points() -> [FloorPoint; 6] {
     [
         FloorPoint { name: "start", xy: FLOOR_START },
         FloorPoint { name: "goal", xy: FLOOR_GOAL },
-        FloorPoint { name: "known_sw", xy: k[0] },
-        FloorPoint { name: "known_se", xy: k[1] },
-        FloorPoint { name: "known_ne", xy: k[2] },
-        FloorPoint { name: "known_nw", xy: k[3] },
+        FloorPoint { name: "known_1", xy: k[0] },
+        FloorPoint { name: "known_2", xy: k[1] },
+        FloorPoint { name: "known_3", xy: k[2] },
+        FloorPoint { name: "known_4", xy: k[3] },
     ]
-}
-
-/// Which wall of a strip of rooms holds the doors.
-#[derive(Clone, Copy)]
-enum DoorSide {
-    /// Doors in the row just below the strip.
-    Below,
-    /// Doors in the row just above the strip.
-    Above,
-    /// Doors in the column just left of the strip.
-    Left,
-    /// Doors in the column just right of the strip.
-    Right,
-}
-
-/// A strip of `n` rooms side by side, `(col0, col1, j0, j1)` inclusive, split along its long axis.
-struct Strip {
-    cells: (usize, usize, usize, usize),
-    rooms: usize,
-    doors: DoorSide,
-    /// Allowed range of the door's centre along the strip (keeps doors off hallway corners).
-    door_range: (usize, usize),
-}
-
-const STRIPS: [Strip; 8] = [
-    // Outside the ring.
-    Strip { cells: (1, 98, 1, 6), rooms: 6, doors: DoorSide::Above, door_range: (15, 84) },
-    Strip { cells: (1, 98, 55, 61), rooms: 6, doors: DoorSide::Below, door_range: (15, 84) },
-    Strip { cells: (1, 6, 8, 53), rooms: 4, doors: DoorSide::Right, door_range: (15, 46) },
-    Strip { cells: (93, 98, 8, 53), rooms: 4, doors: DoorSide::Left, door_range: (15, 46) },
-    // Inside the ring, west half: a lower row opening south, an upper row opening north.
-    Strip { cells: (13, 47, 14, 30), rooms: 3, doors: DoorSide::Below, door_range: (15, 45) },
-    Strip { cells: (13, 47, 32, 47), rooms: 3, doors: DoorSide::Above, door_range: (15, 45) },
-    // East half.
-    Strip { cells: (54, 86, 14, 30), rooms: 3, doors: DoorSide::Below, door_range: (56, 84) },
-    Strip { cells: (54, 86, 32, 47), rooms: 3, doors: DoorSide::Above, door_range: (56, 84) },
-];
-
-/// Splits `lo..=hi` into `n` ranges separated by one-cell walls.
-fn split(lo: usize, hi: usize, n: usize) -> Vec<(usize, usize)> {
-    let space = hi + 1 - lo - (n - 1);
-    let (base, extra) = (space / n, space % n);
-    let mut out = Vec::with_capacity(n);
-    let mut a = lo;
-    for k in 0..n {
-        let len = base + usize::from(k < extra);
-        out.push((a, a + len - 1));
-        a += len + 1;
-    }
-    out
 }
 
 struct Canvas {
@@ -184,35 +136,12 @@ pub fn floor() -> OccupancyGrid {
     for &(_, c0, c1, j0, j1) in &HALLWAY_CELLS {
         cv.rect((c0, c1, j0, j1), Occupancy::Free);
     }
-    for s in &STRIPS {
-        let (c0, c1, j0, j1) = s.cells;
-        let along_x = matches!(s.doors, DoorSide::Above | DoorSide::Below);
-        let (lo, hi) = if along_x { (c0, c1) } else { (j0, j1) };
-        for (a, b) in split(lo, hi, s.rooms) {
-            let mid = ((a + b) / 2).clamp(s.door_range.0, s.door_range.1).clamp(a + 1, b - 1);
-            let (d0, d1) = (mid - 1, mid + 1);
-            let (room, door) = match s.doors {
-                DoorSide::Below => ((a, b, j0, j1), (d0, d1, j0 - 1, j0 - 1)),
-                DoorSide::Above => ((a, b, j0, j1), (d0, d1, j1 + 1, j1 + 1)),
-                DoorSide::Left => ((c0, c1, a, b), (c0 - 1, c0 - 1, d0, d1)),
-                DoorSide::Right => ((c0, c1, a, b), (c1 + 1, c1 + 1, d0, d1)),
-            };
-            cv.rect(room, Occupancy::Free);
-            cv.rect(door, Occupancy::Free);
-        }
-    }
     OccupancyGrid::from_cells(FLOOR_WIDTH, FLOOR_HEIGHT, FLOOR_RESOLUTION, [0.0, 0.0], cv.cells)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn split_leaves_one_cell_walls() {
-        assert_eq!(split(1, 10, 3), vec![(1, 3), (5, 7), (9, 10)]);
-        assert_eq!(split(13, 47, 3), vec![(13, 23), (25, 35), (37, 47)]);
-    }
 
     #[test]
     fn hallway_widths_match_the_paper() {

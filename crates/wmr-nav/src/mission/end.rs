@@ -1,32 +1,33 @@
-//! When a mission ends: at the goal, when the trajectory has ended and the robot has settled
-//! elsewhere, after a stop once the robot is at rest, or at the time limit.
+//! When a mission ends, decided on the robot's estimate: at the goal (the estimate within the
+//! goal tolerance, at rest), when the trajectory has ended and the robot has settled elsewhere,
+//! after a stop once the robot is at rest, or at the time limit.
 
 use super::events::StopReason;
-use super::state::MissionRun;
+use super::navigator::Navigator;
+use super::perception::Perception;
 use crate::geom::distance;
 use crate::traj::Trajectory;
 
-impl MissionRun {
-    /// Why the mission ends after this sample, if it does (`pos`: the robot's position).
-    pub(super) fn end_condition(&mut self, pos: [f64; 2]) -> Option<StopReason> {
-        let p = &self.m.params;
-        let now = self.sim.time();
-        let state = self.sim.true_state();
-        let (v, omega) = (state.v, state.omega);
-        let goal_distance_m = distance(pos, self.m.goal);
+impl Navigator {
+    /// Why the mission ends at `p`, if it does.
+    pub(super) fn end_condition(&mut self, p: &Perception) -> Option<StopReason> {
+        let q = &self.brief.params;
+        let now = p.t;
+        let [v, omega] = p.velocity;
+        let goal_distance_m = distance(p.estimate.position(), self.brief.goal);
         let ended = self.active.as_ref().is_some_and(|a| now - a.t0 >= a.traj.duration());
         if self.stopped.is_none() && ended {
-            if goal_distance_m <= p.goal_tolerance_m && v.abs() < p.goal_speed_mps {
+            if goal_distance_m <= q.goal_tolerance_m && v.abs() < q.goal_speed_mps {
                 return Some(StopReason::ReachedGoal);
             }
             let since = *self.settle_since.get_or_insert(now);
-            if now - since > p.settle_time_s {
+            if now - since > q.settle_time_s {
                 return Some(StopReason::TrajectoryEnded { goal_distance_m });
             }
         }
         if let Some(stop) = &self.stopped {
-            let at_rest = v.abs() < p.rest_speed && omega.abs() < p.rest_speed;
-            if at_rest || now - stop.t > p.stop_timeout_s {
+            let at_rest = v.abs() < q.rest_speed && omega.abs() < q.rest_speed;
+            if at_rest || now - stop.t > q.stop_timeout_s {
                 return Some(stop.reason);
             }
         }

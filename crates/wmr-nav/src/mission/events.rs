@@ -100,7 +100,7 @@ impl Event {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum StopReason {
-    /// Within the goal tolerance, at rest.
+    /// The estimate within the goal tolerance, at rest.
     ReachedGoal,
     /// The map had no path from the start to the goal.
     NoPath,
@@ -109,8 +109,14 @@ pub enum StopReason {
         /// When, s.
         t: f64,
     },
-    /// The robot, moved ahead by its look-ahead, would have touched an obstacle.
+    /// The latest scan showed an obstacle where the robot, moved ahead by its look-ahead, would
+    /// be.
     CollisionImminent {
+        /// When, s.
+        t: f64,
+    },
+    /// The bumper was pressed.
+    Bumper {
         /// When, s.
         t: f64,
     },
@@ -137,6 +143,24 @@ pub enum StopReason {
     },
 }
 
+impl StopReason {
+    /// The reason's class, as `stop_reason` in the summary: `goal_reached` (the estimate within
+    /// the goal tolerance), `no_path` (none on the map, or sensed obstacles closed every way),
+    /// `safety_stop` (bumper or scan), `tracking_error` (the estimate strayed from the reference,
+    /// or the trajectory ended with the robot settled away from the goal) or `timeout`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            StopReason::ReachedGoal => "goal_reached",
+            StopReason::NoPath | StopReason::GoalUnreachable { .. } => "no_path",
+            StopReason::CollisionImminent { .. } | StopReason::Bumper { .. } => "safety_stop",
+            StopReason::TrackingError { .. } | StopReason::TrajectoryEnded { .. } => {
+                "tracking_error"
+            }
+            StopReason::TimeLimit { .. } => "timeout",
+        }
+    }
+}
+
 impl fmt::Display for StopReason {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
@@ -147,18 +171,20 @@ impl fmt::Display for StopReason {
                 "goal unreachable: obstacles sensed at t = {t:.1} s close every way to the goal"
             ),
             StopReason::CollisionImminent { t } => {
-                write!(f, "safety stop at t = {t:.1} s: collision imminent")
+                write!(f, "safety stop at t = {t:.1} s: the scan shows a collision imminent")
             }
+            StopReason::Bumper { t } => write!(f, "safety stop at t = {t:.1} s: bumper pressed"),
             StopReason::TrackingError { t, error_m, limit_m } => write!(
                 f,
                 "safety stop at t = {t:.1} s: tracking error {error_m:.2} m above {limit_m:.2} m"
             ),
             StopReason::TrajectoryEnded { goal_distance_m } => {
-                write!(f, "trajectory ended {goal_distance_m:.2} m from the goal")
+                write!(f, "trajectory ended {goal_distance_m:.2} m from the goal (estimated)")
             }
             StopReason::TimeLimit { limit_s, goal_distance_m } => write!(
                 f,
-                "time limit of {limit_s:.0} s reached {goal_distance_m:.2} m from the goal"
+                "time limit of {limit_s:.0} s reached {goal_distance_m:.2} m from the goal \
+                 (estimated)"
             ),
         }
     }

@@ -19,8 +19,10 @@
 //!
 //! - [`params`]: the `[mission]` and `[localization]` tables.
 //! - [`site`], [`builder`]: a mission from a configuration and a map, with the mission's policy.
-//! - [`state`]: the mission in progress and its step; its parts [`replan`] (sense and replan),
-//!   [`safety`], [`localization`] and [`end`].
+//! - [`state`]: the mission in progress and its step, in three parts: the world's side
+//!   ([`world`], with the position fixes of [`localization`]) makes the robot's [`Perception`];
+//!   the robot's side ([`navigator`], with [`replan`], [`safety`] and [`end`]) decides on it
+//!   alone; the controllers act and the plant moves. Ground truth reaches only the evaluation.
 //! - [`events`], [`result`]: what a step reports; what the mission did.
 //! - [`obstacles`], [`collision`], [`setup`]: obstacle shapes; disc-vs-grid checks; an automatic
 //!   start, goal and corridor-closing obstacle for any map.
@@ -31,20 +33,24 @@ pub mod end;
 pub mod error;
 pub mod events;
 pub mod localization;
+pub mod navigator;
 pub mod obstacles;
 pub mod params;
+pub mod perception;
 pub mod replan;
 pub mod result;
 pub mod safety;
 pub mod setup;
 pub mod site;
 pub mod state;
+pub mod world;
 
 pub use builder::{mission_cost, MissionBuilder};
 pub use error::MissionError;
 pub use events::{Event, StopReason};
 pub use obstacles::Shape;
 pub use params::{LocalizationParams, MissionParams};
+pub use perception::Perception;
 pub use result::{MissionResult, MissionSummary, PathSummary, PlannedPath};
 pub use site::Site;
 pub use state::MissionRun;

@@ -28,8 +28,8 @@ pub struct MissionParams {
     /// Safety stop when the estimated position is further than this from the reference, m.
     /// Default 0.75.
     pub max_tracking_error_m: f64,
-    /// Safety stop when the robot's disc, moved ahead along its heading by its speed times this
-    /// look-ahead, would overlap an obstacle of the world, s. Default 0.3.
+    /// Safety stop when the latest scan shows an obstacle in the area the robot's disc sweeps
+    /// moving ahead along its heading for this look-ahead at its measured speed, s. Default 0.3.
     pub collision_lookahead_s: f64,
     /// After a stop the mission ends once the robot is at rest (speed below this, m/s, and turn
     /// rate below this, rad/s). Default 0.01.
@@ -43,8 +43,27 @@ pub struct MissionParams {
     /// robot radius plus half a cell diagonal plus this margin of the rest of the trajectory, m.
     /// Default 0.05.
     pub replan_reach_margin_m: f64,
-    /// Let sensed free cells clear obstacles of the map (and so open shorter ways). Default true.
+    /// Let sensed free cells clear unknown cells and obstacles the robot itself sensed earlier
+    /// (and so open shorter ways). Default true.
     pub clear_free_cells: bool,
+    /// With `clear_free_cells`, let sensed free cells also clear the map's own obstacles.
+    /// Default false: scans are drawn through the drifting estimate, so a wall of the map seen a
+    /// little off would otherwise be erased and the planner would route through it.
+    pub clear_map_cells: bool,
+    /// An obstacle cell is cleared only after this many scans in a row saw it free with no return
+    /// in it (hysteresis: seen through a drifting estimate, the rays beside an obstacle cross its
+    /// cells). Default 3.
+    pub clear_after_scans: u32,
+    /// A scan return that ends within this distance of an obstacle the robot's map already shows
+    /// is taken as that obstacle, seen through the drifting estimate, and adds no cell, m.
+    /// Default 0.2 (a few centimetres of position error and a few milliradians of heading error
+    /// over a 5 m beam).
+    pub registration_tolerance_m: f64,
+    /// The robot's own bound on its odometry error per metre driven since the last position fix;
+    /// the registration tolerance grows by it, as its estimate grows uncertain. Default 0.02.
+    pub odometry_error_per_m: f64,
+    /// The registration tolerance grows no further than this, m. Default 0.6.
+    pub registration_tolerance_max_m: f64,
     /// Obstacles the map does not show, added to the world (`[[mission.obstacles]]`, with
     /// `shape = "rect"` and x0, y0, x1, y1, or `shape = "circle"` and x, y, r; metres).
     pub obstacles: Vec<Shape>,
@@ -71,6 +90,11 @@ impl Default for MissionParams {
             safety_margin_m: 0.1,
             replan_reach_margin_m: 0.05,
             clear_free_cells: true,
+            clear_map_cells: false,
+            clear_after_scans: 3,
+            registration_tolerance_m: 0.2,
+            odometry_error_per_m: 0.02,
+            registration_tolerance_max_m: 0.6,
             obstacles: Vec::new(),
             controller: ControllerKind::Tsk,
             scenario: Scenario::Nominal,
@@ -100,6 +124,9 @@ impl MissionParams {
             ("mission.stop_timeout_s", self.stop_timeout_s),
             ("mission.safety_margin_m", self.safety_margin_m),
             ("mission.replan_reach_margin_m", self.replan_reach_margin_m),
+            ("mission.registration_tolerance_m", self.registration_tolerance_m),
+            ("mission.odometry_error_per_m", self.odometry_error_per_m),
+            ("mission.registration_tolerance_max_m", self.registration_tolerance_max_m),
         ] {
             non_negative(name, v)?;
         }

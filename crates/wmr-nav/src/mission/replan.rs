@@ -1,15 +1,15 @@
-//! Step 3 of the improved D* Lite in a mission: sense, update the robot's map and D* Lite, replan
-//! from the robot's cell, and rebuild the trajectory when the route changed or a newly sensed
-//! obstacle lies close to it.
+//! Step 3 of the improved D* Lite in a mission: draw a scan into the robot's map through its
+//! estimated pose, update D* Lite, replan from the robot's cell, and rebuild the trajectory when
+//! the route changed or a newly sensed obstacle lies close to it.
 
 use super::events::{Event, StopReason};
+use super::navigator::{Brief, Navigator, Stop};
+use super::perception::Perception;
 use super::result::PlannedPath;
-use super::state::{MissionRun, Stop};
-use super::{Mission, MissionError};
+use super::MissionError;
 use crate::cost::CostLayer;
-use crate::geom::distance;
+use crate::geom::{distance, Pose};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
-use crate::sim::Simulator;
 use crate::traj::path::{from_path_with_initial_state, StartState};
 use crate::traj::SampledTrajectory;
 use std::time::Instant;
@@ -28,32 +28,53 @@ pub(super) struct Active {
     pub(super) path: Vec<usize>,
 }
 
-impl MissionRun {
-    /// Senses the world from the robot's pose; if the robot's map changed, updates the cost layer
-    /// and D* Lite and replans.
+impl Navigator {
+    /// Draws the scan of `p` into the robot's map from its estimated pose; if the map changed,
+    /// updates the cost layer and D* Lite and replans.
     pub(super) fn sense_and_replan(
         &mut self,
-        t: f64,
+        p: &Perception,
         events: &mut Vec<Event>,
     ) -> Result<(), MissionError> {
-        let obs = self.sensor.observe(&self.world, self.sim.true_pose());
+        let t = p.t;
+        let Some(readings) = &p.scan else { return Ok(()) };
+        let q = &self.brief.params;
+        let base = q.registration_tolerance_m;
+        let grown = base + q.odometry_error_per_m * self.since_fix_m;
+        let explained = grown.min(q.registration_tolerance_max_m.max(base));
+        let obs = self.sensor.register(&self.belief, p.estimate, readings, explained);
         let mut changed: Vec<Cell> = Vec::new();
         let (mut occupied, mut freed) = (Vec::new(), Vec::new());
         for &c in &obs.occupied {
+            let i = self.belief.index(c);
+            self.free_streak[i] = 0;
             let was = self.belief.get(c);
             if was != Occupancy::Occupied {
                 if was == Occupancy::Free {
-                    self.tally.discovered.push(self.belief.cell_to_world(c));
+                    self.discovered.push(self.belief.cell_to_world(c));
                 }
                 self.belief.set(c, Occupancy::Occupied);
+                self.sensed[i] = true;
                 changed.push(c);
                 occupied.push(self.belief.cell_to_world(c));
             }
         }
-        if self.m.params.clear_free_cells {
+        if self.brief.params.clear_free_cells {
+            let q = &self.brief.params;
             for &c in &obs.free {
-                if self.belief.get(c) != Occupancy::Free {
+                let i = self.belief.index(c);
+                let clear = match self.belief.get(c) {
+                    Occupancy::Free => false,
+                    Occupancy::Unknown => true,
+                    Occupancy::Occupied if self.sensed[i] || q.clear_map_cells => {
+                        self.free_streak[i] = self.free_streak[i].saturating_add(1);
+                        u32::from(self.free_streak[i]) >= q.clear_after_scans
+                    }
+                    Occupancy::Occupied => false,
+                };
+                if clear {
                     self.belief.set(c, Occupancy::Free);
+                    (self.sensed[i], self.free_streak[i]) = (false, 0);
                     changed.push(c);
                     freed.push(self.belief.cell_to_world(c));
                 }
@@ -69,26 +90,25 @@ impl MissionRun {
             return Ok(());
         }
         self.planner.update_cells(&levels)?;
-        self.planner.move_start(self.robot_cell())?;
+        self.planner.move_start(self.robot_cell(p.estimate))?;
         let exp0 = self.planner.stats().expansions;
         let ok = self.planner.compute();
         let ms = t_up.elapsed().as_secs_f64() * 1e3;
-        self.tally.planning_ms.push(ms);
+        self.planning_ms.push(ms);
         match self.planner.path().filter(|_| ok) {
             None => {
                 let reason = StopReason::GoalUnreachable { t };
-                self.stopped = Some(Stop { reason, t, hold: self.sim.estimate() });
+                self.stopped = Some(Stop { reason, t, hold: p.estimate });
                 events.push(Event::SafetyStop { t, reason });
             }
-            Some(path) => self.maybe_rebuild(t, path, &changed, ms, exp0, events)?,
+            Some(path) => self.maybe_rebuild(p, path, &changed, ms, exp0, events)?,
         }
         Ok(())
     }
 
     /// The robot's cell on the map (from its estimate), or the planner's start if that cell is
     /// off the map or blocked.
-    fn robot_cell(&self) -> usize {
-        let est = self.sim.estimate();
+    fn robot_cell(&self, est: Pose) -> usize {
         self.belief
             .world_to_index(est.position())
             .filter(|&i| !self.layer.costmap().is_blocked(i))
@@ -99,7 +119,7 @@ impl MissionRun {
     /// lies close to the rest of the trajectory.
     fn maybe_rebuild(
         &mut self,
-        t: f64,
+        p: &Perception,
         path: Vec<usize>,
         changed: &[Cell],
         ms: f64,
@@ -111,50 +131,48 @@ impl MissionRun {
             .filter(|c| self.belief.get(**c) == Occupancy::Occupied)
             .map(|&c| self.belief.cell_to_world(c))
             .collect();
-        let reach = self.m.track.robot.radius_m
+        let t = p.t;
+        let reach = self.brief.radius_m
             + self.belief.resolution() * std::f64::consts::FRAC_1_SQRT_2
-            + self.m.params.replan_reach_margin_m;
+            + self.brief.params.replan_reach_margin_m;
         let Some(active) = &self.active else { return Ok(()) };
         let too_close = trajectory_passes_near(active, t, &blocked_now, reach);
         if same_route(&active.path, &path) && !too_close {
             return Ok(());
         }
-        self.tally.replans += 1;
+        self.replans += 1;
         let planned = PlannedPath {
             t,
-            points: cell_centres(&self.m.map, &path),
+            points: cell_centres(&self.brief.map, &path),
             cost: self.planner.cost(),
             planning_ms: ms,
             expansions: self.planner.stats().expansions - exp0,
         };
-        self.tally.paths.push(planned.clone());
+        self.paths.push(planned.clone());
         events.push(Event::Replanned { t, path: planned });
-        self.set_active(path, t)?;
-        events.append(&mut self.pending);
-        self.sim.reference_restarted();
-        Ok(())
+        self.set_active(path, t, p.estimate, p.velocity, events)
     }
 }
 
-/// The trajectory along `path` from the robot's current estimated pose and velocity.
+/// The trajectory along `path` from the robot's estimated pose `est` and measured `velocity`
+/// (v, omega) at this sample.
 pub(super) fn build_trajectory(
-    m: &Mission,
+    b: &Brief,
     layer: &CostLayer,
     path: &[usize],
-    sim: &Simulator,
+    est: Pose,
+    velocity: [f64; 2],
 ) -> Result<SampledTrajectory, MissionError> {
-    let mut pts = cell_centres(&m.map, path);
-    let est = sim.estimate();
+    let mut pts = cell_centres(&b.map, path);
     if let Some(p0) = pts.first_mut() {
         *p0 = est.position();
     }
     if pts.len() == 1 {
-        pts.push(m.goal);
+        pts.push(b.goal);
     }
-    let st = sim.true_state();
-    let start = StartState { pose: est, v: st.v.max(0.0), omega: st.omega };
-    let grid = belief_snapshot(layer, &m.map);
-    Ok(from_path_with_initial_state(&pts, &grid, &start, &m.track.robot.limits, &m.trajectory)?)
+    let start = StartState { pose: est, v: velocity[0].max(0.0), omega: velocity[1] };
+    let grid = belief_snapshot(layer, &b.map);
+    Ok(from_path_with_initial_state(&pts, &grid, &start, &b.limits, &b.trajectory)?)
 }
 
 /// World positions of the centres of the cells of `path`.

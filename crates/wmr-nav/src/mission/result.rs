@@ -25,9 +25,10 @@ pub struct PlannedPath {
 /// What a mission did.
 #[derive(Debug, Clone, Serialize)]
 pub struct MissionResult {
-    /// True if the robot ended within the goal tolerance.
+    /// True if the robot really ended within the goal tolerance (its true pose; the robot
+    /// decides on its estimate, see `reason`).
     pub reached_goal: bool,
-    /// Why the run ended.
+    /// Why the run ended (decided on the robot's estimate).
     pub reason: StopReason,
     /// Collision events (the disc starting to overlap an obstacle of the world).
     pub collisions: u32,
@@ -37,8 +38,10 @@ pub struct MissionResult {
     pub distance_m: f64,
     /// Mission time, s.
     pub time_s: f64,
-    /// Final distance from the goal, m.
+    /// Final distance from the goal (true pose), m.
     pub final_goal_distance_m: f64,
+    /// Final distance from the goal of the robot's estimate, m.
+    pub final_goal_distance_estimated_m: f64,
     /// The first plan and every replanned path.
     pub paths: Vec<PlannedPath>,
     /// Planning time of every compute (first plan included), ms.
@@ -77,8 +80,11 @@ pub struct PathSummary {
 /// The numbers of a mission: what `wmr-nav navigate --json` prints and `summary.json` holds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MissionSummary {
-    /// True if the robot ended within the goal tolerance.
+    /// True if the robot really ended within the goal tolerance (true pose).
     pub reached_goal: bool,
+    /// Why the run ended, as a class: `goal_reached`, `no_path`, `safety_stop`,
+    /// `tracking_error` or `timeout` ([`StopReason::code`]; decided on the estimate).
+    pub stop_reason: &'static str,
     /// Why the run ended, as a sentence.
     pub reason: String,
     /// Why the run ended, as data.
@@ -91,8 +97,10 @@ pub struct MissionSummary {
     pub distance_m: f64,
     /// Mission time, s.
     pub time_s: f64,
-    /// Final distance from the goal, m.
+    /// Final distance from the goal (true pose), m.
     pub final_goal_distance_m: f64,
+    /// Final distance from the goal of the robot's estimate, m.
+    pub final_goal_distance_estimated_m: f64,
     /// Planning time of every compute, ms.
     pub planning_ms: Vec<f64>,
     /// Number of odometry corrections.
@@ -111,6 +119,7 @@ impl MissionResult {
     pub fn summary(&self) -> MissionSummary {
         MissionSummary {
             reached_goal: self.reached_goal,
+            stop_reason: self.reason.code(),
             reason: self.reason.to_string(),
             stop: self.reason,
             collisions: self.collisions,
@@ -118,6 +127,7 @@ impl MissionResult {
             distance_m: self.distance_m,
             time_s: self.time_s,
             final_goal_distance_m: self.final_goal_distance_m,
+            final_goal_distance_estimated_m: self.final_goal_distance_estimated_m,
             planning_ms: self.planning_ms.clone(),
             odometry_corrections: self.corrections.len(),
             discovered_obstacle_cells: self.discovered_obstacles.len(),

@@ -1,44 +1,57 @@
-//! Safety in a mission: counting collisions with the world, and stopping when a collision is
-//! imminent or the tracking error is too large.
+//! Safety on the robot's side: it stops (holding its estimated pose) when its bumper is pressed,
+//! when its latest scan shows an obstacle in the area its disc sweeps over the next look-ahead
+//! at its measured speed, or when its estimate strays too far from the reference.
 
-use super::collision::{clearance, disc_collides};
 use super::events::{Event, StopReason};
-use super::state::{MissionRun, Stop};
-use crate::geom::Pose;
+use super::navigator::{Navigator, Stop};
+use super::perception::Perception;
+use crate::geom::distance;
+use crate::traj::RefState;
 
-impl MissionRun {
-    /// Counts a collision when the robot's disc starts to overlap an obstacle; stops the robot
-    /// (holding its estimated pose) when its disc, moved ahead along its heading, would overlap
-    /// one, or when the tracking error `err` exceeds the limit. `t` is the sample's start time.
-    pub(super) fn check_safety(&mut self, t: f64, truth: Pose, err: f64, events: &mut Vec<Event>) {
-        let radius = self.m.track.robot.radius_m;
-        let pos = truth.position();
-        let touching = disc_collides(&self.world, pos, radius);
-        if touching && !self.in_contact {
-            self.tally.collisions += 1;
-            events.push(Event::Collision { t, at: pos });
+impl Navigator {
+    /// Stops the robot if `p` calls for it (see the module docs); `reference` is the reference at
+    /// `p.t`.
+    pub(super) fn check_safety(
+        &mut self,
+        p: &Perception,
+        reference: &RefState,
+        events: &mut Vec<Event>,
+    ) {
+        if self.stopped.is_some() {
+            return;
         }
-        self.in_contact = touching;
-        let v = self.sim.true_state().v;
-        let p = &self.m.params;
-        if self.stopped.is_none() && v > 0.0 && !touching {
-            let ahead = [
-                pos[0] + truth.theta.cos() * v * p.collision_lookahead_s,
-                pos[1] + truth.theta.sin() * v * p.collision_lookahead_s,
-            ];
-            if clearance(&self.world, ahead, radius) < radius {
-                self.stop(StopReason::CollisionImminent { t }, t, events);
-            }
+        let t = p.t;
+        if p.bumper {
+            return self.stop(p, StopReason::Bumper { t }, events);
         }
-        let limit_m = self.m.params.max_tracking_error_m;
-        if self.stopped.is_none() && err > limit_m {
-            self.stop(StopReason::TrackingError { t, error_m: err, limit_m }, t, events);
+        let v = p.velocity[0];
+        let lookahead = self.brief.params.collision_lookahead_s;
+        if v > 0.0 && self.scan_shows_obstacle_within(v * lookahead) {
+            return self.stop(p, StopReason::CollisionImminent { t }, events);
+        }
+        let err = distance(reference.pose().position(), p.estimate.position());
+        let limit_m = self.brief.params.max_tracking_error_m;
+        if err > limit_m {
+            self.stop(p, StopReason::TrackingError { t, error_m: err, limit_m }, events);
         }
     }
 
-    /// Stops the robot at its current estimate.
-    fn stop(&mut self, reason: StopReason, t: f64, events: &mut Vec<Event>) {
-        self.stopped = Some(Stop { reason, t, hold: self.sim.estimate() });
-        events.push(Event::SafetyStop { t, reason });
+    /// True if a return of the latest scan lies inside the area the robot's disc sweeps moving
+    /// `ahead` metres along its heading (robot frame: the disc's centre from (0, 0) to
+    /// (ahead, 0)).
+    fn scan_shows_obstacle_within(&self, ahead: f64) -> bool {
+        let max = self.sensor.params().range_m;
+        let r = self.brief.radius_m;
+        self.last_scan.iter().filter(|b| b.range < max * (1.0 - 1e-9)).any(|b| {
+            let (s, c) = b.bearing.sin_cos();
+            let (x, y) = (b.range * c, b.range * s);
+            distance([x, y], [x.clamp(0.0, ahead), 0.0]) < r
+        })
+    }
+
+    /// Stops the robot at its estimate.
+    fn stop(&mut self, p: &Perception, reason: StopReason, events: &mut Vec<Event>) {
+        self.stopped = Some(Stop { reason, t: p.t, hold: p.estimate });
+        events.push(Event::SafetyStop { t: p.t, reason });
     }
 }

@@ -2,7 +2,7 @@
 //! known points, and the obstacles of its Example 2).
 
 use super::obstacles::Shape;
-use crate::map::floor::{self, FLOOR_GOAL, FLOOR_HALLWAYS, FLOOR_KNOWN_POINTS, FLOOR_START};
+use crate::map::floor::{self, FLOOR_GOAL, FLOOR_KNOWN_POINTS, FLOOR_START};
 use crate::map::OccupancyGrid;
 
 /// A map for a mission, with the places and obstacles that come with it.
@@ -33,30 +33,17 @@ impl Site {
         }
     }
 
-    /// The built-in floor (`builtin:floor`) with its start and goal, its six known points and the
-    /// two obstacles of its Example 2.
+    /// The built-in floor (`builtin:floor`) with its start and goal, its four known points and
+    /// the two obstacles of its Example 2.
     pub fn floor() -> Self {
         Self {
             map: floor::floor(),
             start: Some(FLOOR_START),
             goal: Some(FLOOR_GOAL),
-            known_points: floor_known_points(),
+            known_points: FLOOR_KNOWN_POINTS.to_vec(),
             example_obstacles: floor_obstacles(),
         }
     }
-}
-
-/// Known points of the built-in floor: its four corners (as the paper's four points) and the two
-/// junctions of the cross hallway, all on band cells.
-pub fn floor_known_points() -> Vec<[f64; 2]> {
-    let mut pts = FLOOR_KNOWN_POINTS.to_vec();
-    let [sw, _, _, nw] = FLOOR_KNOWN_POINTS;
-    if let Some(c) = FLOOR_HALLWAYS.iter().find(|h| h.name == "cross") {
-        let x = c.min[0] + 0.6;
-        pts.push([x, sw[1]]);
-        pts.push([x, nw[1]]);
-    }
-    pts
 }
 
 /// Obstacles of the built-in floor's Example 2: a wall closing the cross hallway (so the first

@@ -2,14 +2,18 @@
 //! [`MissionRun::step`], which reports what happened as [`Event`]s (Fig. 13: sense -> update
 //! D* Lite -> replan -> rebuild the trajectory -> track).
 //!
-//! The parts of a step live beside this file: [`super::replan`] (sense and replan),
-//! [`super::safety`] (collisions and safety stops), [`super::localization`] (odometry
-//! corrections) and [`super::end`] (when the mission ends).
+//! A step has three parts, and data flows one way through them: the world's side
+//! ([`super::world`]) turns the simulation into the robot's [`Perception`]; the robot's side
+//! ([`super::navigator`]) decides on it alone; the controllers act on the odometry and the plant
+//! moves; then the world's side accounts for the truth (distance, collisions).
 
 use super::events::{Event, StopReason};
-use super::localization::Localization;
-use super::replan::{build_trajectory, cell_centres, Active};
-use super::result::{MissionResult, PlannedPath};
+use super::localization::FixSource;
+use super::navigator::{Brief, Decision, Navigator};
+use super::perception::Perception;
+use super::replan::cell_centres;
+use super::result::MissionResult;
+use super::world::WorldSide;
 use super::{Mission, MissionError};
 use crate::cost::CostLayer;
 use crate::geom::{distance, Pose};
@@ -18,58 +22,22 @@ use crate::metrics::Metrics;
 use crate::plan::DStarLite;
 use crate::sense::RangeSensor;
 use crate::sim::{Log, Simulator};
-use crate::traj::{RefState, Trajectory};
 use std::time::Instant;
-
-/// Why and where the robot stopped early.
-#[derive(Debug, Clone)]
-pub(super) struct Stop {
-    pub(super) reason: StopReason,
-    pub(super) t: f64,
-    /// The estimated pose held from the stop on.
-    pub(super) hold: Pose,
-}
-
-/// Counts and records that end up in the [`MissionResult`].
-#[derive(Debug, Clone, Default)]
-pub(super) struct Tally {
-    pub(super) collisions: u32,
-    pub(super) replans: u32,
-    pub(super) distance_m: f64,
-    pub(super) paths: Vec<PlannedPath>,
-    pub(super) planning_ms: Vec<f64>,
-    pub(super) corrections: Vec<(f64, [f64; 2])>,
-    pub(super) discovered: Vec<[f64; 2]>,
-}
 
 /// A mission in progress. Built by [`Mission::start`]; [`MissionRun::step`] until
 /// [`MissionRun::is_finished`]; then [`MissionRun::into_result`].
 #[derive(Debug)]
 pub struct MissionRun {
-    pub(super) m: Mission,
-    /// The world: the mission's world grid with its obstacles painted in.
-    pub(super) world: OccupancyGrid,
-    /// What the robot believes: the map, updated by the sensor.
-    pub(super) belief: OccupancyGrid,
-    pub(super) layer: CostLayer,
-    pub(super) planner: DStarLite,
-    pub(super) sim: Simulator,
-    pub(super) sensor: RangeSensor,
-    /// Sense every this many controller samples.
-    pub(super) sense_every: u64,
-    pub(super) active: Option<Active>,
-    pub(super) max_time: f64,
-    pub(super) loc: Localization,
-    pub(super) in_contact: bool,
-    pub(super) stopped: Option<Stop>,
-    pub(super) settle_since: Option<f64>,
-    pub(super) last_pos: [f64; 2],
+    m: Mission,
+    world: WorldSide,
+    nav: Navigator,
+    sim: Simulator,
     /// Controller samples done.
-    pub(super) k: u64,
-    pub(super) log: Log,
-    pub(super) tally: Tally,
-    pub(super) result: Option<MissionResult>,
-    pub(super) pending: Vec<Event>,
+    k: u64,
+    log: Log,
+    last_perception: Option<Perception>,
+    result: Option<MissionResult>,
+    pending: Vec<Event>,
 }
 
 impl Mission {
@@ -91,8 +59,7 @@ impl MissionRun {
         for s in &m.params.obstacles {
             s.paint(&mut world);
         }
-        let belief = m.map.clone();
-        let layer = crate::cost::build(&belief, &m.cost, m.unknown_blocked)?;
+        let layer = crate::cost::build(&m.map, &m.cost, m.unknown_blocked)?;
         let (start, goal) = endpoints(&m, &layer, &world)?;
         let mut planner = DStarLite::new(layer.costmap().clone(), start, goal)?;
         let t_plan = Instant::now();
@@ -123,71 +90,33 @@ impl MissionRun {
         };
         let sensor = RangeSensor::new(m.sensor)?;
         let sense_every = ((1.0 / (m.sensor.rate_hz * sim.dt())).round() as u64).max(1);
+        let fixes = FixSource::new(&m.localization);
+        let radius = m.track.robot.radius_m;
+        let world = WorldSide::new(
+            world,
+            sensor.clone(),
+            sense_every,
+            fixes,
+            radius,
+            start_pose.position(),
+        );
+        let nav = Navigator::new(Brief::of(&m), layer, planner, sensor, first_ms);
         let mut run = Self {
-            loc: Localization::new(&m.localization),
             m,
             world,
-            belief,
-            layer,
-            planner,
+            nav,
             sim,
-            sensor,
-            sense_every,
-            active: None,
-            max_time: f64::INFINITY,
-            in_contact: false,
-            stopped: None,
-            settle_since: None,
-            last_pos: start_pose.position(),
             k: 0,
             log,
-            tally: Tally { planning_ms: vec![first_ms], ..Tally::default() },
+            last_perception: None,
             result: None,
             pending: Vec::new(),
         };
         match first_path {
-            Some(path) => run.begin(path, first_ms)?,
+            Some(path) => run.nav.begin(path, first_ms, start_pose, &mut run.pending)?,
             None => run.finish_without_path(),
         }
         Ok(run)
-    }
-
-    /// Records the first plan, builds its trajectory and sets the time limit.
-    fn begin(&mut self, path: Vec<usize>, ms: f64) -> Result<(), MissionError> {
-        let planned = PlannedPath {
-            t: 0.0,
-            points: cell_centres(&self.m.map, &path),
-            cost: self.planner.cost(),
-            planning_ms: ms,
-            expansions: self.planner.stats().expansions,
-        };
-        self.tally.paths.push(planned.clone());
-        self.pending.push(Event::Planned { t: 0.0, path: planned });
-        self.set_active(path, 0.0)?;
-        let duration = self.active.as_ref().map_or(0.0, |a| a.traj.duration());
-        let p = &self.m.params;
-        self.max_time = if p.max_time_s > 0.0 {
-            p.max_time_s
-        } else {
-            p.auto_time_factor * duration + p.auto_time_extra_s
-        };
-        Ok(())
-    }
-
-    /// Builds the trajectory along `path` from the current estimate and makes it the reference
-    /// from time `t0` on.
-    pub(super) fn set_active(&mut self, path: Vec<usize>, t0: f64) -> Result<(), MissionError> {
-        let traj = build_trajectory(&self.m, &self.layer, &path, &self.sim)?;
-        let mut points: Vec<[f64; 2]> = Vec::new();
-        for s in traj.samples() {
-            if points.last().is_none_or(|&l| distance(l, [s.x, s.y]) >= 0.05) {
-                points.push([s.x, s.y]);
-            }
-        }
-        let duration_s = traj.duration();
-        self.pending.push(Event::TrajectoryRebuilt { t: t0, duration_s, points });
-        self.active = Some(Active { traj, t0, path });
-        Ok(())
     }
 
     /// Advances the mission by one controller period and returns what happened. After the
@@ -202,35 +131,22 @@ impl MissionRun {
             return Ok(events);
         }
         let t = self.sim.time();
-        if self.stopped.is_none() && self.k.is_multiple_of(self.sense_every) {
-            self.sense_and_replan(t, &mut events)?;
-        }
-        let reference = self.reference(t);
-        let rec = self.sim.step_sample(&reference);
-        let err = rec.posture_error[0].hypot(rec.posture_error[1]);
-        self.log.records.push(rec);
-        self.k += 1;
-        let truth = self.sim.true_pose();
-        let pos = truth.position();
-        self.tally.distance_m += distance(pos, self.last_pos);
-        self.last_pos = pos;
-        self.check_safety(t, truth, err, &mut events);
-        self.localize(pos, &mut events);
-        if let Some(reason) = self.end_condition(pos) {
-            self.finish(reason, &mut events);
-        }
-        Ok(events)
-    }
-
-    /// The reference: the active trajectory, or a hold at the estimate once stopped.
-    fn reference(&self, t: f64) -> RefState {
-        match (&self.stopped, &self.active) {
-            (None, Some(a)) => a.traj.sample(t - a.t0),
-            (stop, _) => {
-                let p = stop.as_ref().map_or_else(|| self.sim.estimate(), |s| s.hold);
-                RefState { t, x: p.x, y: p.y, theta: p.theta, ..Default::default() }
+        let p = self.world.perceive(self.k, &mut self.sim, &mut events);
+        let decision = self.nav.decide(&p, &mut events);
+        self.last_perception = Some(p);
+        match decision? {
+            Decision::End(reason) => self.finish(reason, &mut events),
+            Decision::Track { reference, restarted } => {
+                if restarted {
+                    self.sim.reference_restarted();
+                }
+                let rec = self.sim.act(&reference);
+                self.log.records.push(rec);
+                self.k += 1;
+                self.world.account(t, &self.sim, &mut events);
             }
         }
+        Ok(events)
     }
 
     /// True once the mission has ended (the last event was [`Event::Finished`]).
@@ -258,9 +174,15 @@ impl MissionRun {
         self.result.as_ref().map_or(&self.log, |r| &r.log)
     }
 
-    /// The robot's map as it stands (the map, updated by what the sensor saw).
+    /// The robot's map as it stands (the map, updated by what the sensor saw, drawn through the
+    /// robot's estimated pose).
     pub fn belief(&self) -> &OccupancyGrid {
-        &self.belief
+        &self.nav.belief
+    }
+
+    /// What the robot perceived at the last step (estimate, measured velocity, scan, bumper).
+    pub fn perception(&self) -> Option<&Perception> {
+        self.last_perception.as_ref()
     }
 
     /// The result, once the mission has finished.
@@ -273,27 +195,30 @@ impl MissionRun {
         self.result
     }
 
-    /// Ends the mission: the result, and the [`Event::Finished`] with its summary.
-    pub(super) fn finish(&mut self, reason: StopReason, events: &mut Vec<Event>) {
-        let tally = std::mem::take(&mut self.tally);
+    /// Ends the mission: the result (evaluated on the truth), and the [`Event::Finished`] with
+    /// its summary.
+    fn finish(&mut self, reason: StopReason, events: &mut Vec<Event>) {
         let log = std::mem::take(&mut self.log);
         let goal = self.m.goal;
+        let final_goal_distance_m = distance(self.world.last_pos, goal);
+        let estimate = self.sim.estimate().position();
         let result = MissionResult {
-            reached_goal: reason == StopReason::ReachedGoal,
+            reached_goal: final_goal_distance_m <= self.m.params.goal_tolerance_m,
             reason,
-            collisions: tally.collisions,
-            replans: tally.replans,
-            distance_m: tally.distance_m,
+            collisions: self.world.collisions,
+            replans: self.nav.replans,
+            distance_m: self.world.distance_m,
             time_s: self.sim.time(),
-            final_goal_distance_m: distance(self.last_pos, goal),
-            paths: tally.paths,
-            planning_ms: tally.planning_ms,
-            known_points: self.loc.points_in_force(),
-            corrections: tally.corrections,
-            discovered_obstacles: tally.discovered,
+            final_goal_distance_m,
+            final_goal_distance_estimated_m: distance(estimate, goal),
+            paths: std::mem::take(&mut self.nav.paths),
+            planning_ms: std::mem::take(&mut self.nav.planning_ms),
+            known_points: self.world.fixes.points_in_force(),
+            corrections: std::mem::take(&mut self.world.corrections),
+            discovered_obstacles: std::mem::take(&mut self.nav.discovered),
             metrics: Metrics::of(&log),
             log,
-            world: self.world.clone(),
+            world: self.world.grid.clone(),
         };
         let summary = Box::new(result.summary());
         events.push(Event::Finished { t: result.time_s, reason, summary });
@@ -303,7 +228,6 @@ impl MissionRun {
     /// The map has no path: the mission ends before it starts moving.
     fn finish_without_path(&mut self) {
         let (s, g) = (self.m.start, self.m.goal);
-        let tally = std::mem::take(&mut self.tally);
         let result = MissionResult {
             reached_goal: false,
             reason: StopReason::NoPath,
@@ -312,14 +236,15 @@ impl MissionRun {
             distance_m: 0.0,
             time_s: 0.0,
             final_goal_distance_m: distance(s, g),
+            final_goal_distance_estimated_m: distance(s, g),
             paths: Vec::new(),
-            planning_ms: tally.planning_ms,
+            planning_ms: std::mem::take(&mut self.nav.planning_ms),
             known_points: Vec::new(),
             corrections: Vec::new(),
             discovered_obstacles: Vec::new(),
             metrics: Metrics::default(),
             log: Log::default(),
-            world: self.world.clone(),
+            world: self.world.grid.clone(),
         };
         let summary = Box::new(result.summary());
         self.pending.push(Event::Finished { t: 0.0, reason: StopReason::NoPath, summary });

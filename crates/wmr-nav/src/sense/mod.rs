@@ -8,5 +8,7 @@
 pub mod raycast;
 pub mod sensor;
 
-pub use raycast::{cast_ray, RayEnd, RayHit};
-pub use sensor::{Beam, Observation, RangeSensor, Scan, SenseError, SensorKind, SensorParams};
+pub use raycast::{cast_ray, trace_ray, RayEnd, RayHit};
+pub use sensor::{
+    Beam, Observation, RangeSensor, Reading, Scan, SenseError, SensorKind, SensorParams,
+};

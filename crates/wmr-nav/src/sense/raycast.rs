@@ -50,6 +50,33 @@ pub fn cast_ray(
     origin: [f64; 2],
     angle: f64,
     max_range: f64,
+    visit: impl FnMut(Cell, f64),
+) -> RayHit {
+    traverse(world, origin, angle, max_range, |c| world.get(c) != Occupancy::Free, visit)
+}
+
+/// Traces a ray from `origin` (world m) in direction `angle` (rad) over the cells of `grid`
+/// without regard to their state, up to `length` (m), calling `visit(cell, entry_distance_m)`
+/// for every cell it crosses: the geometry a robot uses to draw a measured beam into its own map.
+/// Returns where it stopped ([`RayEnd::MaxRange`] at `length`, or [`RayEnd::MapEdge`]).
+pub fn trace_ray(
+    grid: &OccupancyGrid,
+    origin: [f64; 2],
+    angle: f64,
+    length: f64,
+    visit: impl FnMut(Cell, f64),
+) -> RayHit {
+    traverse(grid, origin, angle, length, |_| false, visit)
+}
+
+/// The traversal behind [`cast_ray`] and [`trace_ray`]: stops at the first cell for which
+/// `blocked` holds.
+fn traverse(
+    world: &OccupancyGrid,
+    origin: [f64; 2],
+    angle: f64,
+    max_range: f64,
+    is_blocked: impl Fn(Cell) -> bool,
     mut visit: impl FnMut(Cell, f64),
 ) -> RayHit {
     let res = world.resolution();
@@ -80,7 +107,7 @@ pub fn cast_ray(
     let r_max = if max_range.is_finite() { (max_range / res).max(0.0) } else { f64::INFINITY };
     let inside = |c: i64, u: i64| c >= 0 && u >= 0 && c < w && u < h;
     let cell = |c: i64, u: i64| Cell::new(c as u32, (h - 1 - u) as u32);
-    let blocked = |c: i64, u: i64| world.get(cell(c, u)) != Occupancy::Free;
+    let blocked = |c: i64, u: i64| is_blocked(cell(c, u));
     let mut t = 0.0;
     loop {
         if !inside(c, u) {

@@ -19,7 +19,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::raycast::{cast_ray, RayEnd};
+use super::raycast::{cast_ray, trace_ray, RayEnd};
 use crate::geom::{wrap_angle, Pose};
 use crate::map::{Cell, Occupancy, OccupancyGrid};
 use crate::param::{non_negative, positive, require, InvalidParam};
@@ -135,6 +135,16 @@ impl Beam {
     }
 }
 
+/// What a robot gets from one beam: a bearing in its own frame and a range. Unlike [`Beam`], it
+/// does not say which cell of the world the beam hit.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Reading {
+    /// Bearing in the robot frame, rad (0 = ahead, positive = left).
+    pub bearing: f64,
+    /// Measured range, m; the sensor's maximum range means no return.
+    pub range: f64,
+}
+
 /// A scan: the pose it was taken at and one reading per beam.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scan {
@@ -142,6 +152,13 @@ pub struct Scan {
     pub pose: Pose,
     /// The readings, in the sensor's beam order.
     pub beams: Vec<Beam>,
+}
+
+impl Scan {
+    /// The readings a robot gets from this scan (bearing and range per beam, robot frame).
+    pub fn readings(&self) -> Vec<Reading> {
+        self.beams.iter().map(|b| Reading { bearing: b.bearing, range: b.range }).collect()
+    }
 }
 
 /// The cells a scan saw, sorted and without duplicates; a cell seen both ways counts as occupied.
@@ -217,6 +234,72 @@ impl RangeSensor {
     /// Beam bearings in the robot frame, rad.
     pub fn bearings(&self) -> &[f64] {
         &self.bearings
+    }
+
+    /// Angular offsets of the rays within a beam, rad (one zero offset for a thin beam).
+    pub fn ray_offsets(&self) -> &[f64] {
+        &self.offsets
+    }
+
+    /// What a robot that believes it is at `pose` makes of `readings` in its map `grid`: along
+    /// each ray of each beam, drawn from `pose`, the cells crossed before the measured range are
+    /// free; where the range is short of the maximum, the cell just beyond the end of the beam's
+    /// central ray is occupied (for a wide sonar beam the robot cannot tell which of its rays
+    /// returned, and takes the axis), unless the end lies within `explained_m` of a cell `grid`
+    /// does not show free (occupied or unknown): that return is taken as the nearest such cell
+    /// (reported occupied), seen from a slightly wrong pose (data association; without it a drift of
+    /// millimetres puts the end of every grazing beam into the free cell beside the wall); a
+    /// return within `explained_m` of the map's edge adds nothing. For the same reason a cell entered less
+    /// than `explained_m` before a return is not counted free. Cells off the map are skipped. With
+    /// `pose` the true pose, thin beams and `explained_m` = 0, this equals
+    /// [`RangeSensor::observed_cells`] of the world.
+    pub fn register(
+        &self,
+        grid: &OccupancyGrid,
+        pose: Pose,
+        readings: &[Reading],
+        explained_m: f64,
+    ) -> Observation {
+        let mut occupied = Vec::new();
+        let mut free = Vec::new();
+        let origin = pose.position();
+        let max = self.params.range_m;
+        for r in readings {
+            let range = r.range.clamp(0.0, max);
+            let tol = 1e-9 * range.max(1.0);
+            let hit = range < max - tol;
+            for off in &self.offsets {
+                let angle = pose.theta + r.bearing + off;
+                // A cell entered within `explained_m` of a return is as ambiguous as the return.
+                let free_until = if hit { range - tol - explained_m.max(0.0) } else { range - tol };
+                trace_ray(grid, origin, angle, range, |c, t| {
+                    if t < free_until {
+                        free.push(c);
+                    }
+                });
+            }
+            if hit {
+                let a = pose.theta + r.bearing;
+                // Just past the end: the surface is the entry into the cell the beam hit.
+                let past = range + 1e-6 * grid.resolution();
+                let end = [origin[0] + past * a.cos(), origin[1] + past * a.sin()];
+                let known =
+                    if explained_m > 0.0 { nearest_occupied(grid, end, explained_m) } else { None };
+                if known.is_none() && explained_m > 0.0 && near_edge(grid, end, explained_m) {
+                    // The edge of the map bounds what is known: a return there explains itself.
+                    continue;
+                }
+                if let Some(c) = known.or_else(|| grid.world_to_cell(end)) {
+                    occupied.push(c);
+                }
+            }
+        }
+        occupied.sort_unstable();
+        occupied.dedup();
+        free.sort_unstable();
+        free.dedup();
+        free.retain(|c| occupied.binary_search(c).is_err());
+        Observation { occupied, free }
     }
 
     /// Time between scans, s.
@@ -306,6 +389,45 @@ impl RangeSensor {
     }
 }
 
+/// True if `p` lies within `d` (m) of the edge of `grid`, or off it.
+fn near_edge(grid: &OccupancyGrid, p: [f64; 2], d: f64) -> bool {
+    let [ox, oy] = grid.origin();
+    let [w, h] = grid.extent();
+    let (x, y) = (p[0] - ox, p[1] - oy);
+    x.min(y).min(w - x).min(h - y) <= d
+}
+
+/// The cell of `grid` not shown free (occupied or unknown) that lies nearest `p`, if one lies
+/// within `d` (m).
+fn nearest_occupied(grid: &OccupancyGrid, p: [f64; 2], d: f64) -> Option<Cell> {
+    let res = grid.resolution();
+    let [ox, oy] = grid.origin();
+    let (fx, fy) = ((p[0] - ox) / res, (p[1] - oy) / res);
+    let reach = (d / res).ceil() as i64;
+    let (cx, cy) = (fx.floor() as i64, fy.floor() as i64);
+    let h = grid.height() as i64;
+    let mut best: Option<(f64, Cell)> = None;
+    for u in cy - reach..=cy + reach {
+        for c in cx - reach..=cx + reach {
+            let row = h - 1 - u;
+            if !grid.contains(c, row) {
+                continue;
+            }
+            let cell = Cell::new(c as u32, row as u32);
+            if grid.get(cell) == Occupancy::Free {
+                continue;
+            }
+            let dx = (c as f64 - fx).max(fx - (c as f64 + 1.0)).max(0.0);
+            let dy = (u as f64 - fy).max(fy - (u as f64 + 1.0)).max(0.0);
+            let dist = dx.hypot(dy) * res;
+            if dist <= d && best.is_none_or(|(b, _)| dist < b) {
+                best = Some((dist, cell));
+            }
+        }
+    }
+    best.map(|(_, c)| c)
+}
+
 /// `n` bearings evenly over a field of view `fov` (rad) centred on 0; a full circle has no
 /// duplicate at +-pi.
 fn spread(fov: f64, n: usize) -> Vec<f64> {
@@ -360,5 +482,47 @@ mod tests {
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
         assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05, "mean {mean} var {var}");
         assert_eq!(s.gaussian(pose, 3), s.gaussian(pose, 3));
+    }
+
+    /// The oracle of registration: a robot that knows its true pose and reads a thin-beam laser
+    /// without noise draws exactly the cells the world's rays saw.
+    #[test]
+    fn registering_from_the_true_pose_matches_the_world_rays() {
+        let mut world = OccupancyGrid::new(40, 30, 0.1, [0.0, 0.0], Occupancy::Free);
+        for (c, r) in [(20, 10), (21, 10), (22, 11), (5, 25), (30, 3), (31, 3), (12, 14)] {
+            world.set(Cell::new(c, r), Occupancy::Occupied);
+        }
+        let s = RangeSensor::new(SensorParams { range_m: 2.0, ..Default::default() }).unwrap();
+        for pose in
+            [Pose::new(1.53, 1.71, 0.3), Pose::new(2.9, 0.8, 2.2), Pose::new(0.5, 2.5, -1.0)]
+        {
+            let scan = s.scan(&world, pose);
+            let seen = s.observed_cells(&world, pose);
+            let drawn = s.register(&world, pose, &scan.readings(), 0.0);
+            assert!(!seen.occupied.is_empty() && !seen.free.is_empty());
+            assert_eq!(drawn, seen, "pose {pose:?}");
+        }
+    }
+
+    /// A robot whose estimate is off by `d` draws the obstacle `d` away from where it is.
+    #[test]
+    fn registering_from_a_shifted_estimate_shifts_the_obstacle() {
+        let mut world = OccupancyGrid::new(40, 10, 0.1, [0.0, 0.0], Occupancy::Free);
+        world.set(Cell::new(30, 5), Occupancy::Occupied);
+        let s =
+            RangeSensor::new(SensorParams { range_m: 3.0, beams: Some(1), ..Default::default() })
+                .unwrap();
+        let truth = Pose::new(0.55, 0.45, 0.0);
+        let scan = s.scan(&world, truth);
+        assert!((scan.beams[0].range - 2.45).abs() < 1e-9);
+        let believed = Pose::new(0.35, 0.45, 0.0);
+        let drawn = s.register(&world, believed, &scan.readings(), 0.0);
+        assert_eq!(drawn.occupied, vec![Cell::new(28, 5)]);
+        assert_eq!(world.get(Cell::new(28, 5)), Occupancy::Free);
+        // Drawn into a map that already shows the obstacle, within 0.25 m of it: explained.
+        let explained = s.register(&world, believed, &scan.readings(), 0.25);
+        assert_eq!(explained.occupied, vec![Cell::new(30, 5)]);
+        let unexplained = s.register(&world, believed, &scan.readings(), 0.15);
+        assert_eq!(unexplained.occupied, vec![Cell::new(28, 5)]);
     }
 }

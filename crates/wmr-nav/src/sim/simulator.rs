@@ -10,7 +10,7 @@
 //! sample). Deterministic: the same configuration and seed give the same log bit for bit.
 
 use super::log::{Log, SampleRecord};
-use super::odometry::Odometry;
+use super::odometry::{Odometry, OdometryReading};
 use super::scenario::{Disturbance, ParamChange, Scenario, ScenarioParams};
 use super::SimError;
 use crate::control::{
@@ -112,6 +112,8 @@ pub struct Simulator {
     rng: Rng,
     k: u64,
     last_v_c: Option<[f64; 2]>,
+    /// The odometry read for the coming sample ([`Simulator::sense`]), used by the next act.
+    reading: Option<OdometryReading>,
 }
 
 impl std::fmt::Debug for Simulator {
@@ -164,6 +166,7 @@ impl Simulator {
             rng: Rng::stream(sim.seed, 0xd15),
             k: 0,
             last_v_c: None,
+            reading: None,
         })
     }
 
@@ -248,11 +251,42 @@ impl Simulator {
     }
 
     /// Runs one controller sample toward `reference` (the reference at [`Simulator::time`]) and
-    /// returns its record (the state at the start of the sample and the command applied over it).
+    /// returns its record (the state at the start of the sample and the command applied over it):
+    /// [`Simulator::sense`], then [`Simulator::act`].
     pub fn step_sample(&mut self, reference: &RefState) -> SampleRecord {
+        self.sense();
+        self.act(reference)
+    }
+
+    /// Reads the encoders at the start of the coming sample and returns the odometry's estimate
+    /// and measured velocities: what the robot knows of itself when it decides. Reading twice
+    /// before [`Simulator::act`] returns the same reading.
+    pub fn sense(&mut self) -> OdometryReading {
+        if let Some(r) = self.reading {
+            return r;
+        }
+        let dt = if self.k == 0 { 0.0 } else { self.dt };
+        let r = self.odometry.read(&self.plant.state, dt);
+        self.reading = Some(r);
+        r
+    }
+
+    /// Replaces the estimate by a position fix taken at the start of the coming sample.
+    pub fn correct_estimate(&mut self, pose: Pose) {
+        self.sense();
+        self.odometry.correct(pose);
+        if let Some(r) = &mut self.reading {
+            r.pose = self.odometry.pose();
+        }
+    }
+
+    /// Runs the coming sample toward `reference`: the kinematic law and the dynamic controller
+    /// act on the odometry's reading ([`Simulator::sense`], taken now if it was not), and the
+    /// plant moves for one period. Returns the sample's record.
+    pub fn act(&mut self, reference: &RefState) -> SampleRecord {
         let t = self.time();
-        let reading =
-            self.odometry.read(&self.plant.state, if self.k == 0 { 0.0 } else { self.dt });
+        let reading = self.sense();
+        self.reading = None;
         let e = posture_error(reading.pose, reference);
         let v_c = self.kinematic.command(e, reference);
         let v_c_dot = match self.last_v_c {
