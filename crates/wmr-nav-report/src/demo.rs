@@ -16,6 +16,7 @@ use wmr_nav::control::ControllerKind;
 use wmr_nav::metrics::{Metrics, RunSummary};
 use wmr_nav::mission::{self, Mission, MissionError, MissionResult, MissionSummary};
 use wmr_nav::sim::{Log, Scenario, SimError, TrackConfig};
+use wmr_nav::traj::path::PathMethod;
 use wmr_nav::traj::Figure8;
 
 /// The eights of Example 1: the paper's and the fast one.
@@ -93,6 +94,8 @@ pub struct Example2 {
     pub mission: Mission,
     /// One result per controller, in [`ControllerKind::ALL`] order.
     pub results: Vec<(ControllerKind, MissionResult)>,
+    /// The same with the paper's path-to-trajectory method (Fig. 5) instead of the mission's.
+    pub paper: Vec<(ControllerKind, MissionResult)>,
     /// What the mission runs on, for the report ("the built-in floor", a map file).
     pub name: String,
 }
@@ -103,15 +106,21 @@ impl Example2 {
     /// # Errors
     /// A mission that cannot start (see [`Mission::start`]).
     pub fn run(mission: Mission, name: String) -> std::result::Result<Self, MissionError> {
-        let results = ControllerKind::ALL
+        let jobs: Vec<(ControllerKind, bool)> =
+            [false, true].iter().flat_map(|&p| ControllerKind::ALL.map(|k| (k, p))).collect();
+        let mut all = jobs
             .par_iter()
-            .map(|&k| {
+            .map(|&(k, paper)| {
                 let mut m = mission.clone();
                 m.params.controller = k;
+                if paper {
+                    m.trajectory.method = PathMethod::Paper;
+                }
                 mission::run(&m, |_| {}).map(|r| (k, r))
             })
-            .collect::<std::result::Result<_, _>>()?;
-        Ok(Example2 { mission, results, name })
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        let paper = all.split_off(ControllerKind::ALL.len());
+        Ok(Example2 { mission, results: all, paper, name })
     }
 
     /// The TSK controller's result.
@@ -300,11 +309,37 @@ fn example2_section(ex2: &Example2, tsk: Option<&MissionResult>) -> Result<Secti
         &figures::velocities_figure("Velocities during the mission", &runs),
         "v and ω against the reference, like Fig. 17.",
     )?;
-    let cols: Vec<String> = ex2.results.iter().map(|(k, _)| k.name().to_string()).collect();
-    let vals = |f: &dyn Fn(&MissionResult) -> f64| {
-        ex2.results.iter().map(|(_, r)| f(r)).collect::<Vec<f64>>()
-    };
-    let mut t2 = MetricsTable::new("Mission results per dynamic controller", cols)
+    s2 = s2.metrics(mission_table("Mission results per dynamic controller", &ex2.results));
+    s2 = s2.paragraph("The same mission with the paper's own path-to-trajectory method (Fig. 5): straight segments between cell centres at a constant speed, the heading stepping at every corner. The robot follows a step about 1.7 s late, so the lateral error at a corner grows with the speed (0.55 m at 0.3 m/s on this floor, where every controller ended in a safety stop); the method's default speed is therefore 0.2 m/s, at which the error stays within the 0.35 m between the band's centre line and a wall.");
+    s2 = s2
+        .metrics(mission_table("The paper's method (Fig. 5), per dynamic controller", &ex2.paper));
+    if let Some((_, r)) = ex2.paper.iter().find(|(k, _)| *k == ControllerKind::Tsk) {
+        let title = "Planned, replanned and actual paths (TSK, the paper's method)";
+        s2 = s2.figure(&figures::mission_map(&ex2.mission, r, title)?, "The same mission on the paper's trajectories: the corners are cut where the reference turns on the spot.")?;
+    }
+    if let Some(r) = tsk {
+        s2 = s2.key_values([
+            ("why the run ended (TSK)".to_string(), r.reason.to_string()),
+            ("odometry corrections".to_string(), r.corrections.len().to_string()),
+            (
+                "cells found blocked that the map showed free".to_string(),
+                r.discovered_obstacles.len().to_string(),
+            ),
+            (
+                "planning times (ms)".to_string(),
+                r.planning_ms.iter().map(|v| format!("{v:.2}")).collect::<Vec<_>>().join(", "),
+            ),
+        ]);
+    }
+    Ok(s2)
+}
+
+/// The table of a set of Example 2 missions, one column per controller.
+fn mission_table(caption: &str, results: &[(ControllerKind, MissionResult)]) -> MetricsTable {
+    let cols: Vec<String> = results.iter().map(|(k, _)| k.name().to_string()).collect();
+    let vals =
+        |f: &dyn Fn(&MissionResult) -> f64| results.iter().map(|(_, r)| f(r)).collect::<Vec<f64>>();
+    let mut t2 = MetricsTable::new(caption, cols)
         .with_row(
             MetricRow::from_values(
                 "reached the goal (1 = yes)",
@@ -318,6 +353,14 @@ fn example2_section(ex2: &Example2, tsk: Option<&MissionResult>) -> Result<Secti
                 "final distance to goal",
                 "m",
                 &vals(&|r| r.final_goal_distance_m),
+            )
+            .better(Better::Lower),
+        )
+        .with_row(
+            MetricRow::from_values(
+                "final distance to goal, estimated",
+                "m",
+                &vals(&|r| r.final_goal_distance_estimated_m),
             )
             .better(Better::Lower),
         )
@@ -355,22 +398,7 @@ fn example2_section(ex2: &Example2, tsk: Option<&MissionResult>) -> Result<Secti
             .better(Better::Lower),
         );
     t2.highlight_best = true;
-    s2 = s2.metrics(t2);
-    if let Some(r) = tsk {
-        s2 = s2.key_values([
-            ("why the run ended (TSK)".to_string(), r.reason.to_string()),
-            ("odometry corrections".to_string(), r.corrections.len().to_string()),
-            (
-                "cells found blocked that the map showed free".to_string(),
-                r.discovered_obstacles.len().to_string(),
-            ),
-            (
-                "planning times (ms)".to_string(),
-                r.planning_ms.iter().map(|v| format!("{v:.2}")).collect::<Vec<_>>().join(", "),
-            ),
-        ]);
-    }
-    Ok(s2)
+    t2
 }
 
 /// One mission of Example 2 in `summary.json`.
@@ -390,6 +418,8 @@ pub struct DemoSummary {
     pub example1: Vec<RunSummary>,
     /// Every mission of Example 2.
     pub example2: Vec<ControllerMission>,
+    /// Every mission of Example 2 with the paper's path-to-trajectory method.
+    pub example2_paper: Vec<ControllerMission>,
     /// What Example 2 ran on.
     pub example2_map: String,
 }
@@ -399,12 +429,16 @@ impl DemoSummary {
     pub fn new(ex1: &Example1, ex2: &Example2) -> Self {
         DemoSummary {
             example1: ex1.runs.iter().map(|r| RunSummary::new(&r.log, r.metrics, None)).collect(),
-            example2: ex2
-                .results
-                .iter()
-                .map(|(k, r)| ControllerMission { controller: k.name(), summary: r.summary() })
-                .collect(),
+            example2: missions(&ex2.results),
+            example2_paper: missions(&ex2.paper),
             example2_map: ex2.name.clone(),
         }
     }
+}
+
+fn missions(results: &[(ControllerKind, MissionResult)]) -> Vec<ControllerMission> {
+    results
+        .iter()
+        .map(|(k, r)| ControllerMission { controller: k.name(), summary: r.summary() })
+        .collect()
 }

@@ -9,7 +9,11 @@ use wmr_nav::traj::path::{from_path, PathError, PathMethod, PathToTrajectoryPara
 use wmr_nav::traj::Trajectory;
 
 fn paper(speed: f64) -> PathToTrajectoryParams {
-    PathToTrajectoryParams { method: PathMethod::Paper, speed_mps: speed, ..Default::default() }
+    PathToTrajectoryParams {
+        method: PathMethod::Paper,
+        speed_mps: Some(speed),
+        ..Default::default()
+    }
 }
 
 fn grid() -> OccupancyGrid {
@@ -112,7 +116,10 @@ fn bad_input_is_a_typed_error() {
 fn params_read_from_toml_and_reject_unknown_fields() {
     let p: PathToTrajectoryParams = toml::from_str("method = \"paper\"\nspeed_mps = 0.2").unwrap();
     assert_eq!(p.method, PathMethod::Paper);
-    assert_eq!(p.speed_mps, 0.2);
+    assert_eq!(p.speed(), 0.2);
+    let d: PathToTrajectoryParams = toml::from_str("method = \"paper\"").unwrap();
+    assert_eq!((d.speed_mps, d.speed()), (None, 0.2));
+    assert_eq!(PathToTrajectoryParams::default().speed(), 0.3);
     assert_eq!(p.sample_dt_s, PathToTrajectoryParams::default().sample_dt_s);
     assert!(toml::from_str::<PathToTrajectoryParams>("speed = 0.2").is_err());
     assert_eq!(PathToTrajectoryParams::default().method, PathMethod::Smooth);

@@ -367,7 +367,7 @@ fn replan_while_turning_then_a_long_straight_never_brakes_beyond_the_limits() {
     // Once on the corridor (y > 2.9) the reference moves until the goal and cruises in between.
     let k_on = s.iter().position(|p| p.y > 2.9).unwrap();
     assert!(s[k_on..s.len() - 1].iter().all(|p| p.v > 0.0), "stops on the corridor");
-    let cruise = params.speed_mps.min(params.limit_fraction * lim().v_max);
+    let cruise = params.speed().min(params.limit_fraction * lim().v_max);
     let fast = s.iter().filter(|p| (p.v - cruise).abs() < 1e-9).count();
     assert!(fast as f64 * params.sample_dt_s > 60.0, "cruises only {fast} samples");
     for p in s.iter().step_by(10) {

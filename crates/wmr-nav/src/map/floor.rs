@@ -79,10 +79,11 @@ pub const FLOOR_GOAL: [f64; 2] = centre(80, 52);
 /// The four known points where the odometry is corrected, m, as the paper's four (Fig. 11),
 /// along the default route from [`FLOOR_START`] to [`FLOOR_GOAL`] (east along the south hallway,
 /// north through the cross hallway, east along the north hallway), in the preferred band: the
-/// south hallway, the two junctions of the cross hallway, and the north hallway. The paper's
-/// text does not give their positions; these are ours.
+/// south hallway, the two junctions of the cross hallway, and the north hallway 1.2 m past the
+/// goal, so that Example 2's detour by the east hallway also ends with a fix. The paper's text
+/// does not give their positions; these are ours.
 pub const FLOOR_KNOWN_POINTS: [[f64; 2]; 4] =
-    [centre(35, 9), centre(50, 9), centre(50, 52), centre(65, 52)];
+    [centre(35, 9), centre(50, 9), centre(50, 52), centre(83, 52)];
 
 /// A named point of the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]

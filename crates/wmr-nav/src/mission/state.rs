@@ -282,3 +282,47 @@ fn validate(m: &Mission) -> Result<(), MissionError> {
     m.params.validate()?;
     Ok(m.localization.validate()?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+    use crate::mission::{MissionBuilder, Shape, Site};
+    use crate::sim::Scenario;
+
+    /// The robot's decisions are a function of what it perceives: a second navigator, inside a
+    /// mission whose truth differs (another obstacle in its world, another plant), fed the first
+    /// mission's perceptions, decides exactly the same at every sample, and ends with the same map.
+    #[test]
+    fn decisions_depend_on_perceptions_only() {
+        let m = MissionBuilder::new(&Config::default(), Site::floor()).example2().build().unwrap();
+        let mut other = m.clone();
+        other.params.obstacles.push(Shape::Circle { x: 30.0, y: 4.2, r: 0.3 });
+        other.params.scenario = Scenario::All;
+        let (mut a, mut b) = (m.start().unwrap(), other.start().unwrap());
+        let mut replans = 0;
+        for _ in 0..2500 {
+            let (mut ea, mut eb) = (Vec::new(), Vec::new());
+            let p = a.world.perceive(a.k, &mut a.sim, &mut ea);
+            // b's truth goes its own way; only a's perceptions reach b's navigator.
+            b.world.perceive(b.k, &mut b.sim, &mut Vec::new());
+            let da = a.nav.decide(&p, &mut ea).unwrap();
+            let db = b.nav.decide(&p, &mut eb).unwrap();
+            assert_eq!(format!("{da:?}"), format!("{db:?}"), "t = {}", p.t);
+            replans += ea.iter().filter(|e| matches!(e, Event::Replanned { .. })).count();
+            let Decision::Track { reference, restarted } = da else { break };
+            for run in [&mut a, &mut b] {
+                if restarted {
+                    run.sim.reference_restarted();
+                }
+                run.sim.act(&reference);
+                run.k += 1;
+                run.world.account(p.t, &run.sim, &mut Vec::new());
+            }
+        }
+        assert!(replans >= 1, "the run must include a replan");
+        assert_eq!(a.nav.belief, b.nav.belief);
+        let (ta, tb) = (a.sim.true_pose(), b.sim.true_pose());
+        assert!(distance(ta.position(), tb.position()) > 1e-3, "the truths must differ");
+    }
+}

@@ -62,8 +62,12 @@ pub struct PathToTrajectoryParams {
     /// Conversion method, `"paper"` or `"smooth"`. Default `"smooth"`.
     pub method: PathMethod,
     /// Desired speed, m/s: the paper's constant speed, the smooth method's cruise speed (both
-    /// capped by `v_max`). Default 0.3.
-    pub speed_mps: f64,
+    /// capped by `v_max`). Default: derived, 0.3 for the smooth method and 0.2 for the paper's
+    /// ([`PathToTrajectoryParams::speed`]): the paper's corners are heading steps, which the
+    /// robot follows about 1.7 s late, so its lateral error at a corner grows with the speed
+    /// (0.55 m at 0.3 m/s, 0.33 m at 0.2 m/s on the built-in floor); at 0.2 m/s it stays within
+    /// the 0.35 m between the band's centre line and the robot touching a wall.
+    pub speed_mps: Option<f64>,
     /// Time between trajectory samples, s. Default 0.02.
     pub sample_dt_s: f64,
     /// Robot radius, m: the clearance the smoothed path keeps from every blocked cell. Default
@@ -92,7 +96,7 @@ impl Default for PathToTrajectoryParams {
     fn default() -> Self {
         Self {
             method: PathMethod::Smooth,
-            speed_mps: 0.3,
+            speed_mps: None,
             sample_dt_s: 0.02,
             robot_radius_m: 0.25,
             shortcut: true,
@@ -107,8 +111,21 @@ impl Default for PathToTrajectoryParams {
 
 /// The shortcut margin when none is set, m.
 pub const DEFAULT_SHORTCUT_MARGIN_M: f64 = 0.05;
+/// The smooth method's cruise speed when none is set, m/s.
+pub const DEFAULT_SMOOTH_SPEED_MPS: f64 = 0.3;
+/// The paper method's constant speed when none is set, m/s (see `speed_mps`).
+pub const DEFAULT_PAPER_SPEED_MPS: f64 = 0.2;
 
 impl PathToTrajectoryParams {
+    /// The desired speed in force, m/s: the one set, else the method's default
+    /// ([`DEFAULT_SMOOTH_SPEED_MPS`], [`DEFAULT_PAPER_SPEED_MPS`]).
+    pub fn speed(&self) -> f64 {
+        self.speed_mps.unwrap_or(match self.method {
+            PathMethod::Smooth => DEFAULT_SMOOTH_SPEED_MPS,
+            PathMethod::Paper => DEFAULT_PAPER_SPEED_MPS,
+        })
+    }
+
     /// The shortcut margin in force, m: the one set, else [`DEFAULT_SHORTCUT_MARGIN_M`].
     pub fn shortcut_margin(&self) -> f64 {
         self.shortcut_margin_m.unwrap_or(DEFAULT_SHORTCUT_MARGIN_M)
@@ -119,7 +136,7 @@ impl PathToTrajectoryParams {
     /// # Errors
     /// [`InvalidParam`] naming the first offending field (as in the `[trajectory]` table).
     pub fn validate(&self) -> Result<(), InvalidParam> {
-        positive("trajectory.speed_mps", self.speed_mps)?;
+        positive("trajectory.speed_mps", self.speed())?;
         positive("trajectory.sample_dt_s", self.sample_dt_s)?;
         positive("trajectory.corner_tangent_max_m", self.corner_tangent_max_m)?;
         positive("trajectory.lateral_accel_max_mps2", self.lateral_accel_max_mps2)?;
@@ -195,7 +212,7 @@ pub const MAX_SAMPLES: usize = 20_000_000;
 /// let path = [[0.55, 0.55], [0.65, 0.55], [0.75, 0.65]];
 /// let params = PathToTrajectoryParams { method: PathMethod::Paper, ..Default::default() };
 /// let tr = from_path(&path, &grid, 0.0, &Limits::default(), &params)?;
-/// let expected = (0.1 + 0.1 * 2f64.sqrt()) / 0.3;
+/// let expected = (0.1 + 0.1 * 2f64.sqrt()) / 0.2;
 /// assert!((tr.duration() - expected).abs() < 1e-9);
 /// # Ok::<(), wmr_nav::traj::path::PathError>(())
 /// ```

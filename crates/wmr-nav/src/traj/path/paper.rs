@@ -25,7 +25,7 @@ pub(crate) fn samples(
             pts.push(*p);
         }
     }
-    let speed = params.speed_mps.min(limits.v_max);
+    let speed = params.speed().min(limits.v_max);
     if pts.len() == 1 {
         let p = pts[0];
         return Ok(vec![RefState { x: p[0], y: p[1], ..Default::default() }]);

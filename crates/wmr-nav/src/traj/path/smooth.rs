@@ -93,7 +93,7 @@ pub(crate) fn samples(
         clr,
         params,
         lim: ProfileLimits {
-            v: params.speed_mps.min(f * limits.v_max),
+            v: params.speed().min(f * limits.v_max),
             w: f * limits.omega_max,
             a: f * limits.a_max,
             alpha: f * limits.alpha_max,
