@@ -26,8 +26,11 @@ pub struct NavigationRow {
     pub map: String,
     /// The controller.
     pub controller: ControllerKind,
-    /// Whether the robot reached the goal.
+    /// Whether the robot really reached the goal (true pose within the tolerance).
     pub reached_goal: bool,
+    /// Why the mission ended, as a class (`goal_reached`, `no_path`, `safety_stop`,
+    /// `tracking_error`, `timeout`), decided on the robot's estimate.
+    pub stop_reason: &'static str,
     /// Collisions.
     pub collisions: u32,
     /// Replans.
@@ -36,8 +39,12 @@ pub struct NavigationRow {
     pub distance_m: f64,
     /// Simulated time, s.
     pub time_s: f64,
-    /// Final distance to the goal, m.
+    /// Final distance to the goal (true pose), m.
     pub final_goal_distance_m: f64,
+    /// Final distance to the goal of the robot's estimate, m.
+    pub final_goal_distance_estimated_m: f64,
+    /// Odometry corrections (position fixes).
+    pub odometry_corrections: usize,
     /// RMS position tracking error, m.
     pub rms_position_error_m: f64,
     /// Planning time over the mission, ms.
@@ -101,11 +108,14 @@ pub fn run(
                 map: name.clone(),
                 controller: kind,
                 reached_goal: r.reached_goal,
+                stop_reason: r.reason.code(),
                 collisions: r.collisions,
                 replans: r.replans,
                 distance_m: r.distance_m,
                 time_s: r.time_s,
                 final_goal_distance_m: r.final_goal_distance_m,
+                final_goal_distance_estimated_m: r.final_goal_distance_estimated_m,
+                odometry_corrections: r.corrections.len(),
                 rms_position_error_m: r.metrics.rms_position_error_m,
                 planning_ms_total: r.planning_ms.iter().sum::<f64>(),
                 planning_ms_max: r.planning_ms.iter().cloned().fold(0.0, f64::max),
