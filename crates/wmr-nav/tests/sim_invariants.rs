@@ -42,7 +42,8 @@ fn every_state_is_finite_at_every_step() {
                     rec.t
                 );
                 let vals = rec.values();
-                let n_fixed = vals.len() - 8;
+                // The last nine columns (adaptive estimates, M2) are NaN for non-adaptive runs.
+                let n_fixed = vals.len() - 9;
                 assert!(
                     vals[..n_fixed].iter().all(|v| v.is_finite()),
                     "{kind}/{sc}: record not finite at {}",
@@ -50,6 +51,9 @@ fn every_state_is_finite_at_every_step() {
                 );
                 if let Some(a) = rec.adaptive {
                     assert!(a.iter().all(|v| v.is_finite()));
+                }
+                if let Some(m2) = rec.m2 {
+                    assert!(m2.is_finite() && m2 >= 0.0, "{kind}/{sc}: M2 = {m2}");
                 }
                 let l = cfg.robot.limits;
                 assert!(rec.v_d[0].abs() <= l.v_max && rec.v_d[1].abs() <= l.omega_max);

@@ -1,7 +1,7 @@
 //! The interface every dynamic controller implements, the command limiter they share, and the
 //! `kinematic` controller (no dynamic compensation, V_d = V_c).
 
-use crate::robot::Limits;
+use crate::robot::{DynParams, Limits};
 use serde::{Deserialize, Serialize};
 
 /// What a dynamic controller sees at one sample.
@@ -40,6 +40,13 @@ pub trait DynamicController: Send {
     /// The current adaptive estimates, blended over the rules: [A11, A12, A21, A22, B11, B12, B21,
     /// B22] of (17); `None` for non-adaptive controllers.
     fn adaptive_params(&self) -> Option<[f64; 8]> {
+        None
+    }
+    /// M2 of (24), the adaptive part of the Lyapunov function, for the velocity error `e_v` = V -
+    /// V_c, against `truth`, the plant's true parameters (which only an evaluation knows);
+    /// `None` for controllers without it.
+    fn lyapunov_m2(&self, e_v: [f64; 2], truth: &DynParams) -> Option<f64> {
+        let _ = (e_v, truth);
         None
     }
 }

@@ -420,6 +420,41 @@ impl DynamicController for Tsk {
     fn adaptive_params(&self) -> Option<[f64; 8]> {
         Some(self.blended)
     }
+
+    /// M2 of (24): 1/2 e_v^T Gamma e_v + sum over the rules of tr(A~^T Gamma A~) / (2 eta1) +
+    /// tr(B~^T Gamma B~) / (2 eta2), where A~ = A* - A-hat^i and B~ = B* - B-hat^i and (A*, B*) is
+    /// the true plant (6) linearized at the origin, A* = diag(-k4/k1, -k6/k2), B* = diag(1/k1,
+    /// 1/k2), the same for every rule (what remains of (6), k3 w^2 and k5 v w, is the lumped
+    /// disturbance of (13)). Only for the zero operating point, where (13) is that linearization.
+    fn lyapunov_m2(&self, e_v: [f64; 2], truth: &DynParams) -> Option<f64> {
+        if self.p.operating_point != OperatingPoint::Zero {
+            return None;
+        }
+        let [k1, k2, _, k4, _, k6] = truth.k;
+        let a_star = diag(-k4 / k1, -k6 / k2);
+        let b_star = diag(1.0 / k1, 1.0 / k2);
+        let g = &self.gamma;
+        let ge = mul_vec(g, e_v);
+        let mut m2 = 0.5 * (e_v[0] * ge[0] + e_v[1] * ge[1]);
+        // tr(X^T G X) = sum over columns c of x_c^T G x_c.
+        let quad = |x: &Mat2| -> f64 {
+            (0..2)
+                .map(|c| {
+                    let col = [x[0][c], x[1][c]];
+                    let gc = mul_vec(g, col);
+                    col[0] * gc[0] + col[1] * gc[1]
+                })
+                .sum()
+        };
+        let sub = |a: &Mat2, b: &Mat2| {
+            [[a[0][0] - b[0][0], a[0][1] - b[0][1]], [a[1][0] - b[1][0], a[1][1] - b[1][1]]]
+        };
+        for r in &self.rules {
+            m2 += quad(&sub(&a_star, &r.a)) / (2.0 * self.p.eta1);
+            m2 += quad(&sub(&b_star, &r.b)) / (2.0 * self.p.eta2);
+        }
+        Some(m2)
+    }
 }
 
 #[cfg(test)]

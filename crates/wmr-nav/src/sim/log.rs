@@ -35,11 +35,14 @@ pub struct SampleRecord {
     pub plant_k12: [f64; 2],
     /// Blended adaptive estimates [A11, A12, A21, A22, B11, B12, B21, B22] (TSK only).
     pub adaptive: Option<[f64; 8]>,
+    /// M2 of (24) after this sample's update, against the plant's true parameters (TSK with the
+    /// zero operating point only; evaluation, never fed back).
+    pub m2: Option<f64>,
 }
 
 impl SampleRecord {
     /// Column names, in the order of [`SampleRecord::values`].
-    pub const COLUMNS: [&'static str; 39] = [
+    pub const COLUMNS: [&'static str; 40] = [
         "t",
         "x_ref",
         "y_ref",
@@ -79,6 +82,7 @@ impl SampleRecord {
         "b12",
         "b21",
         "b22",
+        "m2",
     ];
 
     /// World-frame errors [e_x, e_y, e_theta] = reference minus truth (the paper's Fig. 9).
@@ -100,11 +104,11 @@ impl SampleRecord {
         distance(self.est_pose.position(), self.ref_pose.position())
     }
 
-    /// The values of every column (adaptive estimates NaN when absent).
-    pub fn values(&self) -> [f64; 39] {
+    /// The values of every column (adaptive estimates and M2 NaN when absent).
+    pub fn values(&self) -> [f64; 40] {
         let we = self.world_error();
         let ad = self.adaptive.unwrap_or([f64::NAN; 8]);
-        let mut v = [0.0; 39];
+        let mut v = [0.0; 40];
         let head = [
             self.t,
             self.ref_pose.x,
@@ -139,7 +143,8 @@ impl SampleRecord {
             self.plant_k12[1],
         ];
         v[..31].copy_from_slice(&head);
-        v[31..].copy_from_slice(&ad);
+        v[31..39].copy_from_slice(&ad);
+        v[39] = self.m2.unwrap_or(f64::NAN);
         v
     }
 }
@@ -177,7 +182,7 @@ impl Log {
     /// One row of values per sample, in the order of [`Log::header`] (see
     /// [`SampleRecord::values`]; absent values are NaN). Writing them out (CSV) is left to the
     /// caller.
-    pub fn rows(&self) -> impl Iterator<Item = [f64; 39]> + '_ {
+    pub fn rows(&self) -> impl Iterator<Item = [f64; 40]> + '_ {
         self.records.iter().map(SampleRecord::values)
     }
 }
@@ -192,7 +197,7 @@ mod tests {
         log.records.push(SampleRecord { t: 0.5, ..SampleRecord::default() });
         let adaptive = Some([1.0; 8]);
         log.records.push(SampleRecord { t: 0.6, adaptive, ..SampleRecord::default() });
-        let rows: Vec<[f64; 39]> = log.rows().collect();
+        let rows: Vec<[f64; 40]> = log.rows().collect();
         assert_eq!(rows.len(), 2);
         assert_eq!(log.header().len(), rows[0].len());
         let col = |name: &str| log.header().iter().position(|c| *c == name).unwrap();

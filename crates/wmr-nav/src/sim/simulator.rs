@@ -323,6 +323,7 @@ impl Simulator {
             disturbance: self.disturbance.value(t, self.step_time, noise),
             plant_k12: [self.plant.params.k[0], self.plant.params.k[1]],
             adaptive: self.controller.adaptive_params(),
+            m2: self.controller.lyapunov_m2([st.v - v_c[0], st.omega - v_c[1]], &self.plant.params),
         };
         if let Some(ch) = self.change {
             if t >= ch.t {
