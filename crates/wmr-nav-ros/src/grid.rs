@@ -4,7 +4,8 @@
 //! top. Values: free 0, occupied 100, unknown -1. Reading, a value is occupied above the
 //! occupied threshold and free below the free threshold (map_server's defaults 0.65 and 0.25,
 //! or [`MapParams`](wmr_nav::map::MapParams)' overrides), unknown otherwise, and -1 (or any
-//! value outside 0-100) is unknown.
+//! value outside 0-100) is unknown. The resolution, a float32 in the message, is read as the
+//! shortest decimal of that float32 (0.05, not 0.0500000007).
 
 use crate::msg::{builtin::Time, std_msgs::Header, MapMetaData, OccupancyGrid as RosGrid, Pose};
 use wmr_nav::map::{Occupancy, OccupancyGrid};
@@ -48,7 +49,9 @@ pub fn from_ros(msg: &RosGrid, occupied: f64, free: f64) -> Result<OccupancyGrid
     if w.checked_mul(h) != Some(msg.data.len()) {
         return Err(format!("{} cells for a {w} x {h} map", msg.data.len()));
     }
-    let res = f64::from(msg.info.resolution);
+    // The message's resolution is a float32: take the shortest decimal that is that float32
+    // (0.05 for 0.05f32, not 0.0500000007), the value a map's YAML gave.
+    let res: f64 = msg.info.resolution.to_string().parse().unwrap_or(f64::NAN);
     if !(res.is_finite() && res > 0.0) {
         return Err(format!("resolution {res}"));
     }
@@ -79,7 +82,7 @@ mod tests {
 
     #[test]
     fn rows_flip_and_values_round_trip() {
-        let mut g = OccupancyGrid::new(3, 2, 0.5, [1.0, -2.0], Occupancy::Free);
+        let mut g = OccupancyGrid::new(3, 2, 0.05, [1.0, -2.0], Occupancy::Free);
         g.set(Cell::new(0, 0), Occupancy::Occupied); // top-left
         g.set(Cell::new(2, 1), Occupancy::Unknown); // bottom-right
         let ros = to_ros(&g, Time::default(), "map");

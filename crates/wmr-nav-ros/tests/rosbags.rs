@@ -40,6 +40,13 @@ fn script(name: &str) -> String {
 /// Runs the rosbags check on `bag` with the expected topics and values; panics with its output
 /// if it finds anything wrong.
 fn check_with_rosbags(bag: &Path, summary: &BagSummary, extra: serde_json::Value) {
+    let (ok, text) = run_check(bag, summary, extra);
+    assert!(ok, "rosbags found problems:\n{text}");
+    assert!(text.contains(" 0 failures"), "{text}");
+}
+
+/// The rosbags check's verdict and output.
+fn run_check(bag: &Path, summary: &BagSummary, extra: serde_json::Value) -> (bool, String) {
     let topics: serde_json::Map<String, serde_json::Value> = summary
         .topics
         .iter()
@@ -55,10 +62,9 @@ fn check_with_rosbags(bag: &Path, summary: &BagSummary, extra: serde_json::Value
         .arg(&path)
         .output()
         .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
     println!("{text}{}", String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "rosbags found problems:\n{text}");
-    assert!(text.contains(" 0 failures"), "{text}");
+    (out.status.success(), text)
 }
 
 #[test]
@@ -111,6 +117,12 @@ fn a_tracking_run_bag_reads_in_rosbags() {
         &summary,
         serde_json::json!({ "last_odom": [last.x, last.y, last.theta] }),
     );
+    // The check can fail: a pose 1 mm off and a count one short are both caught.
+    let mut short = summary.clone();
+    short.topics[0].2 -= 1;
+    let off = serde_json::json!({ "last_odom": [last.x + 1e-3, last.y, last.theta] });
+    let (ok, text) = run_check(&bag, &short, off);
+    assert!(!ok && text.contains("last /odom pose") && text.contains(" 2 failures"), "{text}");
 }
 
 #[test]
