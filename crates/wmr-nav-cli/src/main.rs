@@ -1,6 +1,7 @@
 //! `wmr-nav`: the command-line tool. Thin: parses arguments, loads the configuration, calls the
 //! libraries, maps errors to exit codes (0 success, 1 ran but did not succeed, 2 bad input).
 
+mod bags;
 #[macro_use]
 mod common;
 mod cmd;

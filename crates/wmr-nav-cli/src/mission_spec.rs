@@ -13,6 +13,8 @@ use wmr_nav::mission::{Mission, MissionBuilder, MissionError};
 pub struct MissionSpec<'a> {
     /// `--map`: a ROS YAML, a Moving AI .map, or builtin:floor.
     pub map: &'a str,
+    /// The map itself, loaded elsewhere (`--map-bag`); `map` then only names it.
+    pub grid: Option<wmr_nav::map::OccupancyGrid>,
     /// `--world`: what is really there; default the map.
     pub world: Option<&'a str>,
     /// `--start X,Y[,THETA]`.
@@ -30,7 +32,10 @@ pub struct MissionSpec<'a> {
 /// A map or world that does not load, a malformed point, a missing start or goal, or what the
 /// builder rejects.
 pub fn build(spec: &MissionSpec, config: &Config) -> anyhow::Result<Mission> {
-    let site = common::load_site(spec.map, &config.map)?;
+    let site = match &spec.grid {
+        Some(grid) => wmr_nav::mission::Site::new(grid.clone()),
+        None => common::load_site(spec.map, &config.map)?,
+    };
     let mut b = MissionBuilder::new(config, site);
     if let Some(w) = spec.world {
         b = b.world(common::load_map(w, &config.map).context("--world")?);

@@ -7,15 +7,14 @@ use std::process::ExitCode;
 use wmr_nav::config::Config;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::cost::CostMode;
-use wmr_nav::mission;
 use wmr_nav::sim::Scenario;
 
 /// Arguments of `wmr-nav navigate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// What the robot knows: a ROS YAML, a Moving AI .map, or builtin:floor.
-    #[arg(long, value_name = "FILE|builtin:floor")]
-    pub map: String,
+    /// What the robot knows: a ROS YAML, a Moving AI .map, or builtin:floor (or `--map-bag`).
+    #[arg(long, value_name = "FILE|builtin:floor", required_unless_present = "map_bag")]
+    pub map: Option<String>,
     /// Start, `X,Y[,THETA]` in world metres (and rad); default heading: along the first segment.
     #[arg(long, allow_hyphen_values = true)]
     pub start: Option<String>,
@@ -39,6 +38,10 @@ pub struct Args {
     pub out: Option<PathBuf>,
     #[command(flatten)]
     pub map_args: MapArgs,
+    #[command(flatten)]
+    pub map_bag: crate::bags::MapBagArgs,
+    #[command(flatten)]
+    pub bag: crate::bags::BagArgs,
 }
 
 /// Merges the mission flags into the configuration.
@@ -60,8 +63,11 @@ pub fn merge_flags(a: &Args, config: &mut Config) -> anyhow::Result<()> {
 pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let mut config = common::load_config(g)?;
     merge_flags(&a, &mut config)?;
+    let grid = a.map_bag.load(&config.map)?;
+    let bag_name = a.map_bag.map_bag.as_ref().map(|d| d.display().to_string());
     let spec = MissionSpec {
-        map: &a.map,
+        map: a.map.as_deref().or(bag_name.as_deref()).unwrap_or_default(),
+        grid,
         world: a.world.as_deref(),
         start: a.start.as_deref(),
         goal: a.goal.as_deref(),
@@ -72,7 +78,8 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         common::ensure_out_dir(dir)?;
     }
     let bar = common::progress_bar("navigate");
-    let r = mission::run(&m, |t| bar.set_message(format!("t = {t:.0} s")))?;
+    let progress = |t: f64| bar.set_message(format!("t = {t:.0} s"));
+    let r = crate::bags::run_mission(&m, a.bag.bag.as_deref(), progress)?;
     bar.finish_and_clear();
     let summary = r.summary();
     if let Some(dir) = &a.out {

@@ -32,9 +32,9 @@ pub enum Algo {
 /// Arguments of `wmr-nav plan`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The map: a ROS YAML, a Moving AI .map, or builtin:floor.
-    #[arg(long, value_name = "FILE|builtin:floor")]
-    pub map: String,
+    /// The map: a ROS YAML, a Moving AI .map, or builtin:floor (or `--map-bag`).
+    #[arg(long, value_name = "FILE|builtin:floor", required_unless_present = "map_bag")]
+    pub map: Option<String>,
     /// Start, `X,Y` in the chosen frame.
     #[arg(long, allow_hyphen_values = true)]
     pub start: String,
@@ -58,6 +58,8 @@ pub struct Args {
     pub out: Option<PathBuf>,
     #[command(flatten)]
     pub map_args: MapArgs,
+    #[command(flatten)]
+    pub map_bag: crate::bags::MapBagArgs,
 }
 
 /// Runs the command.
@@ -65,14 +67,20 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let mut config = common::load_config(g)?;
     a.map_args.merge_into(&mut config.map);
     let map_params = config.map.clone();
+    let from_bag = a.map_bag.load(&map_params)?;
+    let bag_name = a.map_bag.map_bag.as_ref().map(|d| d.display().to_string());
+    let spec = a.map.clone().or(bag_name).unwrap_or_default();
     let cost_params = CostParams {
-        mode: Some(common::plan_cost_mode(a.cost, config.cost.mode, &a.map)),
+        mode: Some(common::plan_cost_mode(a.cost, config.cost.mode, &spec)),
         robot_radius_m: a.robot_radius.unwrap_or(config.cost.robot_radius_m),
         ..config.cost.clone()
     };
-    let grid = common::load_map(&a.map, &map_params)?;
+    let grid = match from_bag {
+        Some(grid) => grid,
+        None => common::load_map(&spec, &map_params)?,
+    };
     let frame =
-        a.frame.unwrap_or(if common::is_movingai(&a.map) { Frame::Cell } else { Frame::World });
+        a.frame.unwrap_or(if common::is_movingai(&spec) { Frame::Cell } else { Frame::World });
     let start = locate(&grid, &a.start, "start", frame)?;
     let goal = locate(&grid, &a.goal, "goal", frame)?;
     let layer = common::build_costs(&grid, &cost_params, map_params.unknown_blocked)?;

@@ -27,6 +27,8 @@ pub struct Args {
     /// Folder for log.csv (every signal, one row per controller sample) and summary.json.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub bag: crate::bags::BagArgs,
 }
 
 /// The tables a tracking run uses (`[robot]`, `[kinematic]`, `[tsk]`, `[inverse_dynamics]`,
@@ -55,6 +57,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     let log = wmr_nav::sim::run(traj.as_ref(), &a.trajectory, kind, scenario, &cfg)?;
     let m = Metrics::of(&log);
     let summary = RunSummary::new(&log, m, Some(cfg.sim.seed));
+    if let Some(dir) = &a.bag.bag {
+        crate::bags::record_track(dir, &log)?;
+    }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         crate::common::write_log(&dir.join("log.csv"), &log)?;

@@ -1,0 +1,140 @@
+//! `--bag` on `navigate` and `track`, `--map-bag` on `plan` and `navigate`: the real binary in a
+//! temporary folder; bad bags give one line and exit 2.
+
+use std::path::Path;
+use std::process::{Command, Output};
+use wmr_nav::map::floor::{FLOOR_GOAL, FLOOR_START};
+use wmr_nav_ros::msg::{Odometry, TwistStamped};
+use wmr_nav_ros::Bag;
+
+fn run(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_wmr-nav")).args(args).current_dir(dir).output().unwrap()
+}
+
+fn one_line_error(out: &Output) -> String {
+    assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "one line on stderr: {err}");
+    assert!(lines[0].starts_with("error: ") && !err.contains("panicked"), "{err}");
+    lines[0].to_string()
+}
+
+fn point(p: [f64; 2]) -> String {
+    format!("{},{}", p[0], p[1])
+}
+
+/// The rows of a log.csv as numbers, and the index of column `name`.
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
+    let rows =
+        lines.map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).collect();
+    (header, rows)
+}
+
+#[test]
+fn navigate_records_a_bag_with_one_odometry_message_per_log_sample() {
+    let dir = tempfile::tempdir().unwrap();
+    let out =
+        run(&["navigate", "--map", "builtin:floor", "--out", "out", "--bag", "bag"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let bag = Bag::open(dir.path().join("bag")).unwrap();
+    let odom = bag.read::<Odometry>("/odom").unwrap();
+    let (header, rows) = csv(&dir.path().join("out/log.csv"));
+    assert_eq!(odom.len(), rows.len());
+    let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+    let last = rows.last().unwrap();
+    let p = odom.last().unwrap().1.pose.pose.to_planar();
+    for (got, name) in [(p.x, "x_est"), (p.y, "y_est"), (p.theta, "theta_est")] {
+        assert!((got - last[col(name)]).abs() < 1e-6, "{name}: {got} vs {}", last[col(name)]);
+    }
+    assert_eq!(bag.read::<TwistStamped>("/cmd_vel").unwrap().len(), rows.len());
+    for topic in ["/map", "/plan", "/scan", "/tf", "/tf_static", "/ground_truth"] {
+        assert!(bag.topic(topic).unwrap().count > 0, "{topic}");
+    }
+
+    // The recorded map plans and navigates again.
+    let (s, g) = (point(FLOOR_START), point(FLOOR_GOAL));
+    let plan =
+        run(&["plan", "--map-bag", "bag", "--start", &s, "--goal", &g, "--json"], dir.path());
+    assert_eq!(plan.status.code(), Some(0), "{}", String::from_utf8_lossy(&plan.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&plan.stdout).unwrap();
+    assert_eq!(json["found"], true);
+    assert_eq!(json["map"]["width"], 100);
+    let nav = run(
+        &[
+            "navigate",
+            "--map-bag",
+            "bag",
+            "--map-topic",
+            "/map",
+            "--start",
+            &s,
+            "--goal",
+            &g,
+            "--json",
+        ],
+        dir.path(),
+    );
+    assert_eq!(nav.status.code(), Some(0), "{}", String::from_utf8_lossy(&nav.stderr));
+}
+
+#[test]
+fn track_records_a_bag() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(&["track", "--trajectory", "figure8-fast", "--bag", "eight"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let bag = Bag::open(dir.path().join("eight")).unwrap();
+    let n = bag.read::<Odometry>("/odom").unwrap().len();
+    assert!(n > 800, "{n} samples of an 81 s run at 10 Hz");
+    assert_eq!(bag.topic("/adaptive_params").unwrap().count, n as u64);
+    // A bag is never written over another.
+    let again = run(&["track", "--trajectory", "figure8-fast", "--bag", "eight"], dir.path());
+    assert!(one_line_error(&again).contains("exists and is not empty"));
+}
+
+#[test]
+fn bad_map_bags_give_one_line_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = ["plan", "--start", "1,1", "--goal", "2,2"];
+    fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [base, extra].concat()
+    }
+    let e = one_line_error(&run(&with(&base, &["--map-bag", "nowhere"]), dir.path()));
+    assert!(e.contains("not a rosbag2 bag"), "{e}");
+    std::fs::create_dir(dir.path().join("junk")).unwrap();
+    std::fs::write(dir.path().join("junk/metadata.yaml"), "rosbag2_bagfile_information: 3\n")
+        .unwrap();
+    let e = one_line_error(&run(&with(&base, &["--map-bag", "junk"]), dir.path()));
+    assert!(e.contains("bad rosbag2 metadata"), "{e}");
+    let out = run(&["track", "--trajectory", "figure8-fast", "--bag", "t"], dir.path());
+    assert_eq!(out.status.code(), Some(0));
+    let e = one_line_error(&run(&with(&base, &["--map-bag", "t"]), dir.path()));
+    assert!(e.contains("no topic `/map`"), "{e}");
+    let e =
+        one_line_error(&run(&with(&base, &["--map-bag", "t", "--map-topic", "/odom"]), dir.path()));
+    assert!(e.contains("is nav_msgs/msg/Odometry, not nav_msgs/msg/OccupancyGrid"), "{e}");
+    // A truncated MCAP file, its /odom claimed to be a map so that the reader gets to the file.
+    let mcap = dir.path().join("t/t_0.mcap");
+    let bytes = std::fs::read(&mcap).unwrap();
+    std::fs::write(&mcap, &bytes[..bytes.len() / 2]).unwrap();
+    let meta = dir.path().join("t/metadata.yaml");
+    let text = std::fs::read_to_string(&meta).unwrap();
+    let text = text.replacen(
+        "name: /odom\n        type: nav_msgs/msg/Odometry",
+        "name: /odom\n        type: nav_msgs/msg/OccupancyGrid",
+        1,
+    );
+    std::fs::write(&meta, text).unwrap();
+    let nav =
+        ["navigate", "--map-bag", "t", "--map-topic", "/odom", "--start", "1,1", "--goal", "2,2"];
+    let e = one_line_error(&run(&nav, dir.path()));
+    assert!(e.contains("t_0.mcap: corrupt MCAP"), "{e}");
+    let e = one_line_error(&run(
+        &["plan", "--map", "builtin:floor", "--map-bag", "t", "--start", "1,1", "--goal", "2,2"],
+        dir.path(),
+    ));
+    assert!(e.contains("cannot be used with"), "{e}");
+}
