@@ -1,5 +1,6 @@
 //! Bags checked by an independent implementation, the pure-Python `rosbags` library: it reads
-//! and deserialises every message of the bags we write (a floor mission, a tracking run), and
+//! and deserialises every message of the bags we write (floor missions with a laser and with a sonar ring, a
+//! tracking run), and
 //! writes bags in both storages that we read. Without Python and `rosbags` the tests say that
 //! they skipped, and pass.
 
@@ -8,10 +9,12 @@ use std::process::Command;
 use wmr_nav::config::Config;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::map::{MapParams, Occupancy};
-use wmr_nav::mission::{MissionBuilder, Site};
+use wmr_nav::mission::{MissionBuilder, MissionResult, Site};
+use wmr_nav::sense::SensorKind;
 use wmr_nav::sim::{self, Scenario};
 use wmr_nav::traj::Figure8;
 use wmr_nav_ros::bag::{Bag, BagSummary};
+use wmr_nav_ros::msg::LaserScan;
 use wmr_nav_ros::read::{aligned_rows, last_map};
 use wmr_nav_ros::{record_log, BagRecorder};
 
@@ -67,34 +70,59 @@ fn run_check(bag: &Path, summary: &BagSummary, extra: serde_json::Value) -> (boo
     (out.status.success(), text)
 }
 
-#[test]
-fn a_floor_mission_bag_reads_in_rosbags() {
-    if !rosbags_available("a_floor_mission_bag_reads_in_rosbags") {
-        return;
-    }
-    let mission =
-        MissionBuilder::new(&Config::default(), Site::floor()).example2().build().unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let bag = dir.path().join("floor");
-    let mut rec = BagRecorder::create(&bag, &mission).unwrap();
+/// Runs the floor mission of Example 2 with `config`, recorded in `bag`.
+fn record_floor_mission(config: &Config, bag: &Path) -> (BagSummary, MissionResult) {
+    let mission = MissionBuilder::new(config, Site::floor()).example2().build().unwrap();
+    let mut rec = BagRecorder::create(bag, &mission).unwrap();
     let mut run = mission.start().unwrap();
     while !run.is_finished() {
         let events = run.step().unwrap();
         rec.record_step(&run, &events).unwrap();
     }
-    let summary = rec.finish().unwrap();
-    let log = &run.result().unwrap().log;
+    (rec.finish().unwrap(), run.into_result().unwrap())
+}
+
+#[test]
+fn a_floor_mission_bag_reads_in_rosbags() {
+    if !rosbags_available("a_floor_mission_bag_reads_in_rosbags") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("floor");
+    let (summary, result) = record_floor_mission(&Config::default(), &bag);
+    let log = &result.log;
     let last = log.records.last().unwrap().est_pose;
     assert_eq!(summary.count("/odom"), log.records.len() as u64);
     assert!(
         summary.count("/scan") > 10 && summary.count("/map") >= 2 && summary.count("/plan") >= 1
     );
     println!("floor mission bag: {:?}", summary.topics);
-    let map = &mission.map;
+    let map = &result.world;
     let extra = serde_json::json!({
         "last_odom": [last.x, last.y, last.theta],
         "map_size": [map.width(), map.height()],
     });
+    check_with_rosbags(&bag, &summary, extra);
+}
+
+#[test]
+fn a_sonar_ring_mission_bag_reads_in_rosbags() {
+    if !rosbags_available("a_sonar_ring_mission_bag_reads_in_rosbags") {
+        return;
+    }
+    let mut config = Config::default();
+    config.sensor.kind = SensorKind::SonarRing;
+    config.mission.max_time_s = 20.0;
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("sonar");
+    let (summary, result) = record_floor_mission(&config, &bag);
+    // The Pioneer's 16 sonars are not evenly spaced: their scans are on the one-degree grid,
+    // 14 bins filled (two sonars each at +-90 degrees).
+    let scans = Bag::open(&bag).unwrap().read::<LaserScan>("/scan").unwrap();
+    assert_eq!(scans[0].1.ranges.len(), 360);
+    assert_eq!(scans[0].1.ranges.iter().filter(|r| !r.is_nan()).count(), 14);
+    let last = result.log.records.last().unwrap().est_pose;
+    let extra = serde_json::json!({ "last_odom": [last.x, last.y, last.theta] });
     check_with_rosbags(&bag, &summary, extra);
 }
 
