@@ -4,17 +4,19 @@
 
 use wmr_nav_ros::bag::{Bag, BagWriter, Qos};
 use wmr_nav_ros::msg::builtin::Time;
-use wmr_nav_ros::msg::{Header, Odometry, Twist, TwistStamped};
+use wmr_nav_ros::msg::{Header, Odometry, Twist, TwistStamped, TwistWithCovariance};
 use wmr_nav_ros::read::{aligned_rows, AlignedRow};
 use wmr_nav_ros::BagError;
 
 const MS: u64 = 1_000_000;
 
 fn odom(stamp_ms: u64, v: f64) -> Odometry {
-    let mut o = Odometry::default();
-    o.header = Header::new(Time::from_nanos(stamp_ms * MS), "odom");
-    o.twist.twist = Twist::unicycle(v, -v);
-    o
+    let twist = TwistWithCovariance { twist: Twist::unicycle(v, -v), ..Default::default() };
+    Odometry {
+        header: Header::new(Time::from_nanos(stamp_ms * MS), "odom"),
+        twist,
+        ..Odometry::default()
+    }
 }
 
 #[test]
