@@ -154,8 +154,8 @@ fn a_tracking_run_bag_reads_in_rosbags() {
 }
 
 #[test]
-fn bags_written_by_rosbags_read_back_in_both_storages() {
-    if !rosbags_available("bags_written_by_rosbags_read_back_in_both_storages") {
+fn bags_written_by_rosbags_read_back_in_both_storages_and_zstd_chunks() {
+    if !rosbags_available("bags_written_by_rosbags_read_back_in_both_storages_and_zstd_chunks") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -166,9 +166,12 @@ fn bags_written_by_rosbags_read_back_in_both_storages() {
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("expect.json")).unwrap())
             .unwrap();
     let rows = expect["rows"].as_array().unwrap();
-    for storage in ["mcap", "sqlite3"] {
-        let bag = Bag::open(dir.path().join(storage)).unwrap();
-        assert_eq!(bag.storage(), storage);
+    let e = Bag::open(dir.path().join("mcap-file-zstd")).unwrap_err();
+    assert!(e.to_string().contains("unsupported file compression"), "{e}");
+    for name in ["mcap", "mcap-zstd", "sqlite3"] {
+        let bag = Bag::open(dir.path().join(name)).unwrap();
+        let storage = bag.storage().to_string();
+        assert_eq!(storage, name.split('-').next().unwrap());
         let got = aligned_rows(&bag, "/odom", "/cmd_vel").unwrap();
         assert_eq!(got.len(), rows.len(), "{storage}");
         for (g, want) in got.iter().zip(rows) {
@@ -198,7 +201,7 @@ fn bags_written_by_rosbags_read_back_in_both_storages() {
             .collect();
         assert_eq!(cells, expect["cells"].as_str().unwrap(), "{storage}");
         println!(
-            "{storage}: {} aligned rows and a {}x{} map read",
+            "{name}: {} aligned rows and a {}x{} map read",
             got.len(),
             map.width(),
             map.height()

@@ -2,8 +2,10 @@
 
 Usage: python3 rosbags_write.py OUTDIR
 
-Writes OUTDIR/mcap (MCAP storage, commands as geometry_msgs/TwistStamped) and OUTDIR/sqlite3
-(sqlite3 storage, commands as geometry_msgs/Twist, stamped by receive time), each with /odom
+Writes OUTDIR/mcap (MCAP storage, commands as geometry_msgs/TwistStamped), OUTDIR/mcap-zstd (the
+same in zstd-compressed chunks), OUTDIR/mcap-file-zstd (the same with the whole file compressed,
+which the reader refuses) and OUTDIR/sqlite3 (sqlite3 storage, commands as geometry_msgs/Twist,
+stamped by receive time), each with /odom
 (nav_msgs/Odometry, 20 Hz) and /cmd_vel (10 Hz, at other instants than the odometry) and /map
 (two nav_msgs/OccupancyGrid, the second the one to read), plus OUTDIR/expect.json: the rows
 t, v_cmd, omega_cmd, v, omega (commands held until the next, sampled at the odometry stamps,
@@ -17,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2.enums import CompressionFormat, CompressionMode
 from rosbags.typesys import Stores, get_typestore
 
 TS = get_typestore(Stores.ROS2_JAZZY)
@@ -94,8 +97,11 @@ def expected_cells():
     return ''.join(code(v) for row in reversed(rows) for v in row)
 
 
-def write(path, storage, stamped, cmds, odom):
-    with Writer(path, version=9, storage_plugin=storage) as w:
+def write(path, storage, stamped, cmds, odom, compression=CompressionMode.NONE):
+    writer = Writer(path, version=9, storage_plugin=storage)
+    if compression != CompressionMode.NONE:
+        writer.set_compression(compression, CompressionFormat.ZSTD)
+    with writer as w:
         cmd_type = 'geometry_msgs/msg/TwistStamped' if stamped else 'geometry_msgs/msg/Twist'
         c_odom = w.add_connection('/odom', 'nav_msgs/msg/Odometry', typestore=TS)
         c_cmd = w.add_connection('/cmd_vel', cmd_type, typestore=TS)
@@ -116,10 +122,12 @@ def main():
     cmds, odom = streams()
     write(out / 'mcap', StoragePlugin.MCAP, True, cmds, odom)
     write(out / 'sqlite3', StoragePlugin.SQLITE3, False, cmds, odom)
+    write(out / 'mcap-zstd', StoragePlugin.MCAP, True, cmds, odom, CompressionMode.STORAGE)
+    write(out / 'mcap-file-zstd', StoragePlugin.MCAP, True, cmds, odom, CompressionMode.FILE)
     expect = {'rows': expected_rows(cmds, odom), 'cells': expected_cells(),
               'map': {'width': MAP_W, 'height': MAP_H, 'resolution': 0.25, 'origin': [-1.5, 2.0]}}
     (out / 'expect.json').write_text(json.dumps(expect))
-    print(f'rosbags wrote 2 bags with {len(odom)} odometry and {len(cmds)} command messages')
+    print(f'rosbags wrote 4 bags with {len(odom)} odometry and {len(cmds)} command messages')
 
 
 if __name__ == '__main__':
