@@ -163,7 +163,7 @@ impl<'a> CdrReader<'a> {
         if n.saturating_mul(min_size) > left {
             return Err(CdrError::Truncated {
                 at: self.pos,
-                need: n * min_size,
+                need: n.saturating_mul(min_size),
                 len: self.body.len(),
             });
         }
