@@ -46,6 +46,28 @@ fn messages_come_back_in_time_order_with_their_types() {
 }
 
 #[test]
+fn the_mcap_file_embeds_the_bags_metadata() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = small_bag(dir.path());
+    let bytes = std::fs::read(path.join("small_0.mcap")).unwrap();
+    let embedded: Vec<String> = mcap::read::LinearReader::new(&bytes)
+        .unwrap()
+        .filter_map(|r| match r.unwrap() {
+            mcap::records::Record::Metadata(m) if m.name == "rosbag2" => {
+                m.metadata.get("serialized_metadata").cloned()
+            }
+            _ => None,
+        })
+        .collect();
+    assert_eq!(embedded.len(), 1);
+    let file = std::fs::read_to_string(path.join("metadata.yaml")).unwrap();
+    let file = &yaml_rust2::YamlLoader::load_from_str(&file).unwrap()[0];
+    let inner = &yaml_rust2::YamlLoader::load_from_str(&embedded[0]).unwrap()[0];
+    assert_eq!(inner, &file["rosbag2_bagfile_information"]);
+    assert_eq!(inner["message_count"].as_i64(), Some(51));
+}
+
+#[test]
 fn missing_topics_and_wrong_types_are_named() {
     let dir = tempfile::tempdir().unwrap();
     let bag = Bag::open(small_bag(dir.path())).unwrap();
@@ -84,7 +106,8 @@ fn truncated_and_corrupt_mcap_files_are_refused() {
         assert!(one_line(&e).contains("small_0.mcap: corrupt MCAP"));
     }
     let mut flipped = bytes.clone();
-    for b in &mut flipped[bytes.len() / 3..bytes.len() / 2] {
+    // Inside the first chunk (its CRC and compression catch it).
+    for b in &mut flipped[80..140] {
         *b ^= 0x5a;
     }
     std::fs::write(&file, &flipped).unwrap();

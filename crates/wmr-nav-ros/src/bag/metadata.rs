@@ -74,6 +74,12 @@ pub(crate) fn write_metadata(storage: &str, topics: &[TopicEntry], files: &[File
     s
 }
 
+/// The bag's metadata as the MCAP file embeds it (a Metadata record `rosbag2`, key
+/// `serialized_metadata`): the mapping under `rosbag2_bagfile_information`, unindented.
+pub(crate) fn serialized_metadata(yaml: &str) -> String {
+    yaml.lines().skip(1).map(|l| l.strip_prefix("  ").unwrap_or(l)).collect::<Vec<_>>().join("\n")
+}
+
 /// Parses `metadata.yaml` at `path`.
 ///
 /// # Errors

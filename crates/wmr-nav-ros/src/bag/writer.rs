@@ -1,7 +1,7 @@
 //! [`BagWriter`]: a rosbag2 folder with one MCAP file (profile `ros2`, CDR messages, `ros2msg`
 //! schemas, zstd-compressed chunks) and `metadata.yaml`, written when the bag is finished.
 
-use super::metadata::{write_metadata, FileEntry, TopicEntry};
+use super::metadata::{serialized_metadata, write_metadata, FileEntry, TopicEntry};
 use super::qos::Qos;
 use crate::error::BagError;
 use crate::msg::{encode, RosMessage};
@@ -152,12 +152,12 @@ impl BagWriter {
             .map_err(|source| BagError::Mcap { path: self.file.clone(), source })
     }
 
-    /// Closes the MCAP file and writes `metadata.yaml`.
+    /// Closes the MCAP file, with the bag's metadata in a Metadata record `rosbag2` (as rosbag2
+    /// embeds it, so that the file alone is a bag), and writes `metadata.yaml`.
     ///
     /// # Errors
     /// [`BagError::Mcap`], [`BagError::Io`].
     pub fn finish(mut self) -> Result<BagSummary, BagError> {
-        self.mcap.finish().map_err(|source| BagError::Mcap { path: self.file.clone(), source })?;
         let start = self.first_ns.unwrap_or(0);
         let file_name = self.file.file_name().and_then(|n| n.to_str()).unwrap_or_default();
         let messages = self.topics.iter().map(|t| t.count).sum();
@@ -168,6 +168,14 @@ impl BagWriter {
             messages,
         };
         let text = write_metadata("mcap", &self.topics, &[entry]);
+        let record = mcap::records::Metadata {
+            name: "rosbag2".into(),
+            metadata: BTreeMap::from([("serialized_metadata".into(), serialized_metadata(&text))]),
+        };
+        let mcap_err = |source| BagError::Mcap { path: self.file.clone(), source };
+        self.mcap.write_metadata(&record).map_err(mcap_err)?;
+        let mcap_err = |source| BagError::Mcap { path: self.file.clone(), source };
+        self.mcap.finish().map_err(mcap_err)?;
         let meta = self.dir.join("metadata.yaml");
         std::fs::write(&meta, text).map_err(BagError::io(&meta))?;
         let topics = self.topics.iter().map(|t| (t.name.clone(), t.ty.clone(), t.count)).collect();
