@@ -47,7 +47,7 @@
 //!
 //! | topic | type | when | QoS |
 //! |---|---|---|---|
-//! | `/map` | `nav_msgs/msg/OccupancyGrid` | at the start; when sensing changed the robot's map (at most 1 Hz) and at the end | transient local, depth 1 |
+//! | `/map` | `nav_msgs/msg/OccupancyGrid` | at the start, then after sensing changed the robot's map (at most once a second; the final map always) | transient local, depth 1 |
 //! | `/plan` | `nav_msgs/msg/Path` | every plan and replan | transient local, depth 1 |
 //! | `/reference` | `nav_msgs/msg/Path` | every trajectory built (a tracking run: once) | transient local, depth 1 |
 //! | `/reference_pose` | `geometry_msgs/msg/PoseStamped` | every controller sample | volatile |

@@ -20,8 +20,8 @@ pub const MAP_PERIOD_S: f64 = 1.0;
 /// Records a mission. Create it from the mission before starting it, call
 /// [`BagRecorder::record_step`] after every [`MissionRun::step`], then [`BagRecorder::finish`].
 ///
-/// Topics: `/map` (the robot's map at the start and whenever sensing changed it, at most once
-/// per [`MAP_PERIOD_S`], and at the end), `/plan` (every plan and replan), `/reference` (every
+/// Topics: `/map` (the robot's map at the start, then after sensing changed it: at most once
+/// per [`MAP_PERIOD_S`], and at the end if it changed since), `/plan` (every plan and replan), `/reference` (every
 /// trajectory built), `/scan` (each scan, at the sensor's rate), `/tf_static`, and per
 /// controller sample the topics of [`SampleTopics`].
 ///
