@@ -5,7 +5,6 @@ mod bags;
 #[macro_use]
 mod common;
 mod cmd;
-mod figures;
 mod mission_spec;
 
 use clap::{Parser, Subcommand};
