@@ -120,9 +120,6 @@ pub enum BagError {
         /// What is wrong.
         reason: String,
     },
-    /// The mission's sensor parameters are out of range (recording its scans).
-    #[error(transparent)]
-    Sensor(#[from] wmr_nav::sense::SenseError),
 }
 
 impl BagError {

@@ -70,6 +70,22 @@ fn a_floor_mission_bag_holds_the_log() {
     }
     let moved = tf.iter().filter(|t| t.1.transforms[0].transform.translation.x != 0.0).count();
     assert!(moved > 0, "map -> odom takes the corrections");
+    // odom -> base_link is continuous (REP 105): no step longer than the robot's own motion in
+    // a sample, even across the fixes, where the estimate in `map` jumps.
+    let in_odom: Vec<[f64; 2]> = tf
+        .iter()
+        .map(|t| {
+            let v = t.1.transforms[1].transform.translation;
+            [v.x, v.y]
+        })
+        .collect();
+    let step = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
+    let max_odom_step = in_odom.windows(2).map(|w| step(w[0], w[1])).fold(0.0, f64::max);
+    let max_true_step = records
+        .windows(2)
+        .map(|w| step(w[0].pose.position(), w[1].pose.position()))
+        .fold(0.0, f64::max);
+    assert!(max_odom_step < max_true_step + 0.01, "{max_odom_step} vs {max_true_step}");
 
     let rows = aligned_rows(&bag, "/odom", "/cmd_vel").unwrap();
     assert_eq!(rows.len(), records.len());

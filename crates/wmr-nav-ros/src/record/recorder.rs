@@ -12,7 +12,6 @@ use crate::topics;
 use std::path::Path as FsPath;
 use wmr_nav::map::OccupancyGrid;
 use wmr_nav::mission::{Event, Mission, MissionRun};
-use wmr_nav::sense::RangeSensor;
 
 /// The map is republished at most this often, s (the latest map, once it has changed).
 pub const MAP_PERIOD_S: f64 = 1.0;
@@ -25,9 +24,9 @@ pub const MAP_PERIOD_S: f64 = 1.0;
 /// trajectory built), `/scan` (each scan, at the sensor's rate), `/tf_static`, and per
 /// controller sample the topics of [`SampleTopics`].
 ///
-/// The scans are those the mission's sensor takes: the same sensor, world (the mission's world
-/// with its obstacles) and true pose, at every sensing period from the first sample on, so the
-/// recorder reproduces them bit for bit without reaching into the mission.
+/// The scans are the readings the robot perceived ([`MissionRun::perception`]), stamped with the
+/// sample they belong to. A position fix ([`Event::OdometryCorrected`]) happens at the start of
+/// its sample, so it moves `map -> odom` before that sample is written.
 ///
 /// ```
 /// use wmr_nav::config::Config;
@@ -54,9 +53,9 @@ pub struct BagRecorder {
     scan: Topic<LaserScan>,
     samples: SampleTopics,
     frames: OdomFrame,
-    sensor: RangeSensor,
-    world: OccupancyGrid,
-    sense_every: usize,
+    range_max: f64,
+    scan_period_s: f64,
+    last_scan_t: Option<f64>,
     written: usize,
     map_changed: bool,
     last_map_t: f64,
@@ -72,13 +71,8 @@ impl BagRecorder {
     /// Creates the bag `dir` for `mission` and writes `/tf_static` and the first `/map`.
     ///
     /// # Errors
-    /// [`BagError::Sensor`] for bad sensor parameters; those of [`BagWriter`].
+    /// Those of [`BagWriter`].
     pub fn create(dir: impl AsRef<FsPath>, mission: &Mission) -> Result<Self, BagError> {
-        let sensor = RangeSensor::new(mission.sensor)?;
-        let mut world = mission.world.clone();
-        for s in &mission.params.obstacles {
-            s.paint(&mut world);
-        }
         let mut w = BagWriter::create(dir)?;
         write_tf_static(&mut w)?;
         let map = w.add_topic(topics::MAP, Qos::latched())?;
@@ -87,9 +81,6 @@ impl BagRecorder {
         let reference = w.add_topic(topics::REFERENCE, Qos::latched())?;
         let scan = w.add_topic(topics::SCAN, Qos::default())?;
         let samples = SampleTopics::add(&mut w)?;
-        // As the mission counts it: sense every this many controller samples.
-        let dt = mission.track.sim.dt_control;
-        let sense_every = ((1.0 / (mission.sensor.rate_hz * dt)).round() as usize).max(1);
         Ok(Self {
             w,
             map,
@@ -98,30 +89,37 @@ impl BagRecorder {
             scan,
             samples,
             frames: OdomFrame::default(),
-            sensor,
-            world,
-            sense_every,
+            range_max: mission.sensor.range_m,
+            scan_period_s: 1.0 / mission.sensor.rate_hz,
+            last_scan_t: None,
             written: 0,
             map_changed: false,
             last_map_t: 0.0,
         })
     }
 
-    /// Records one step: the log's new samples (with their scans), then the step's events.
+    /// Records one step: its position fixes, the scan it perceived, the log's new samples, then
+    /// its other events.
     ///
     /// # Errors
     /// Those of [`BagWriter::write`].
     pub fn record_step(&mut self, run: &MissionRun, events: &[Event]) -> Result<(), BagError> {
-        let records = &run.log().records;
-        for (k, r) in records.iter().enumerate().skip(self.written) {
-            let ns = nanos_of_seconds(r.t);
-            if k % self.sense_every == 0 {
-                let scan = self.sensor.scan(&self.world, r.pose);
-                let header = Header::new(Time::from_nanos(ns), LASER);
-                let range = self.sensor.params().range_m;
-                let msg = laser_scan(&scan, header, range, self.sensor.period_s());
-                self.w.write(self.scan, ns, &msg)?;
+        for e in events {
+            if let Event::OdometryCorrected { before, after, .. } = e {
+                self.frames.correct(*before, *after);
             }
+        }
+        if let Some(p) = run.perception() {
+            if let Some(readings) = p.scan.as_ref().filter(|_| self.last_scan_t != Some(p.t)) {
+                let ns = nanos_of_seconds(p.t);
+                let header = Header::new(Time::from_nanos(ns), LASER);
+                let msg = laser_scan(readings, header, self.range_max, self.scan_period_s);
+                self.w.write(self.scan, ns, &msg)?;
+                self.last_scan_t = Some(p.t);
+            }
+        }
+        let records = &run.log().records;
+        for r in records.iter().skip(self.written) {
             self.samples.write(&mut self.w, r, &self.frames)?;
         }
         self.written = records.len();
@@ -147,7 +145,6 @@ impl BagRecorder {
                 self.w.write(self.reference, ns, &path(points, Time::from_nanos(ns)))?;
             }
             Event::CellsSensed { .. } => self.map_changed = true,
-            Event::OdometryCorrected { before, after, .. } => self.frames.correct(*before, *after),
             _ => {}
         }
         Ok(())

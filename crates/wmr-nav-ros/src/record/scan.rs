@@ -3,27 +3,25 @@
 //! A laser's beams already are (sorted counter-clockwise). Other layouts (the Pioneer's sonar
 //! ring) are put on a one-degree grid over the full circle: each beam goes to the bin of its
 //! bearing (the nearest range if two share one) and empty bins are NaN, "no measurement".
-//! Beams that reached their maximum range or left the map without a hit are +inf (REP 117).
+//! Readings at the maximum range (no return) are +inf (REP 117).
 
 use crate::msg::{std_msgs::Header, LaserScan};
-use wmr_nav::sense::{RayEnd, Scan};
+use wmr_nav::sense::Reading;
 
 /// Bins of the fallback grid (one degree).
 const BINS: usize = 360;
 
-/// The scan as a LaserScan in `header`'s frame, with the sensor's maximum range (m) and period
-/// (s).
-pub fn laser_scan(scan: &Scan, header: Header, range_max: f64, period_s: f64) -> LaserScan {
-    let mut beams: Vec<(f64, f32)> = scan
-        .beams
+/// The readings of a scan (robot frame) as a LaserScan in `header`'s frame, with the sensor's
+/// maximum range (m) and period (s).
+pub fn laser_scan(
+    readings: &[Reading],
+    header: Header,
+    range_max: f64,
+    period_s: f64,
+) -> LaserScan {
+    let mut beams: Vec<(f64, f32)> = readings
         .iter()
-        .map(|b| {
-            let r = match b.end {
-                RayEnd::Hit(_) => b.range as f32,
-                RayEnd::MaxRange | RayEnd::MapEdge => f32::INFINITY,
-            };
-            (b.bearing, r)
-        })
+        .map(|b| (b.bearing, if b.range >= range_max { f32::INFINITY } else { b.range as f32 }))
         .collect();
     beams.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (angle_min, increment, ranges) = match uniform_step(&beams) {
@@ -75,21 +73,13 @@ fn binned(beams: &[(f64, f32)]) -> (f64, f64, Vec<f32>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use wmr_nav::geom::Pose;
-    use wmr_nav::map::Cell;
-    use wmr_nav::sense::Beam;
 
-    fn scan(bearings: &[f64]) -> Scan {
-        let beams = bearings
+    fn scan(bearings: &[f64]) -> Vec<Reading> {
+        bearings
             .iter()
             .enumerate()
-            .map(|(i, &bearing)| Beam {
-                bearing,
-                range: 1.0 + i as f64,
-                end: RayEnd::Hit(Cell::new(0, 0)),
-            })
-            .collect();
-        Scan { pose: Pose::default(), beams }
+            .map(|(i, &bearing)| Reading { bearing, range: 1.0 + i as f64 })
+            .collect()
     }
 
     #[test]
@@ -103,7 +93,7 @@ mod tests {
     fn uneven_bearings_go_to_degree_bins() {
         let d = |x: f64| x.to_radians();
         let mut sc = scan(&[d(10.0), d(30.0), d(90.0), d(90.0)]);
-        sc.beams[1].end = RayEnd::MaxRange;
+        sc[1].range = 5.0;
         let s = laser_scan(&sc, Header::default(), 5.0, 0.1);
         assert_eq!(s.ranges.len(), 360);
         assert_eq!(s.ranges[190], 1.0);
