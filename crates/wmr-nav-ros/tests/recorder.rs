@@ -70,8 +70,8 @@ fn a_floor_mission_bag_holds_the_log() {
     }
     let moved = tf.iter().filter(|t| t.1.transforms[0].transform.translation.x != 0.0).count();
     assert!(moved > 0, "map -> odom takes the corrections");
-    // odom -> base_link is continuous (REP 105): no step longer than the robot's own motion in
-    // a sample, even across the fixes, where the estimate in `map` jumps.
+    // odom -> base_link is continuous (REP 105): each step is the odometry's own increment
+    // (measured speed x period), also across the fixes, where the estimate in `map` jumps.
     let in_odom: Vec<[f64; 2]> = tf
         .iter()
         .map(|t| {
@@ -79,13 +79,16 @@ fn a_floor_mission_bag_holds_the_log() {
             [v.x, v.y]
         })
         .collect();
-    let step = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
-    let max_odom_step = in_odom.windows(2).map(|w| step(w[0], w[1])).fold(0.0, f64::max);
-    let max_true_step = records
+    let dt = run.result().unwrap().log.dt_control;
+    let worst = in_odom
         .windows(2)
-        .map(|w| step(w[0].pose.position(), w[1].pose.position()))
+        .zip(&records[1..])
+        .map(|(w, r)| {
+            ((w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]) - r.meas_vel[0].abs() * dt).abs()
+        })
         .fold(0.0, f64::max);
-    assert!(max_odom_step < max_true_step + 0.01, "{max_odom_step} vs {max_true_step}");
+    println!("largest odom step off the odometry's increment: {worst:e} m");
+    assert!(worst < 1e-4, "odom -> base_link jumps by {worst} m");
 
     let rows = aligned_rows(&bag, "/odom", "/cmd_vel").unwrap();
     assert_eq!(rows.len(), records.len());
