@@ -1,5 +1,5 @@
 //! The robot's side of a mission: its map (the belief), cost layer, D* Lite and the trajectory it
-//! tracks, and the decisions it takes on each [`Perception`]. It is built from a [`Brief`] (what
+//! tracks, and the decisions it takes on each [`Perception`]. It is built from a `Brief` (what
 //! the robot is told: the map, the goal, its settings) and never holds the world or the true
 //! state, so what it decides can only depend on what a robot has.
 //!
