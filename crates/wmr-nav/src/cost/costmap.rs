@@ -6,7 +6,7 @@
 //! sqrt(2) for a diagonal one. A diagonal move also needs both cells beside it free of
 //! [`LETHAL`]: no corner cutting.
 //!
-//! One byte per cell keeps the planner near 13 bytes per cell in all (see `plan::dstar_lite`).
+//! One byte per cell keeps the planner near 14 bytes per cell in all (see `plan::dstar_lite`).
 
 /// Level of a cell that cannot be entered.
 pub const LETHAL: u8 = 255;

@@ -38,11 +38,23 @@
 //! - **Blocked start or goal.** A lethal cell has no moves in or out. `compute` then reports no path
 //!   at once and leaves the pending work in the open list for when the cell is freed.
 //!
+//! # Data layout (where the time goes)
+//!
+//! The state is kept as structure-of-arrays over `u32` cell indices, each table allocated as
+//! zeroed memory so that building a planner writes nothing and a search touches only the cells it
+//! reaches: `g` (8 bytes, stored XOR the bits of `+inf`), the open-list position (4 bytes, plus
+//! one), the byte of allowed moves (1 byte, computed on first use; the corner rule, lethal cells
+//! and the map's border folded in) and the cost map's level (1 byte). An expansion finds the
+//! popped cell's coordinates once (a multiplication, not a division), walks the set bits of its
+//! move byte, and reaches each neighbour by a fixed index offset, with its coordinates (for the
+//! heuristic) from the move's step: no bounds check, corner check or division per neighbour. Keys
+//! are compared as one 128-bit integer (see the open list).
+//!
 //! # Memory
 //!
-//! Per cell: `g` (8 bytes), the open-list position (4 bytes) and the cost level (1 byte) = 13 bytes;
-//! rhs values live only in open-list entries (24 bytes each), since a vertex outside the open list
-//! is consistent and its rhs equals its g.
+//! Per cell: `g` (8 bytes), the open-list position (4 bytes), the move byte (1 byte) and the cost
+//! level (1 byte) = 14 bytes; rhs values live only in open-list entries (24 bytes each), since a
+//! vertex outside the open list is consistent and its rhs equals its g.
 //!
 //! # References
 //!
@@ -50,10 +62,12 @@
 //! - Li et al. 2016, Sect. 4, eq. (34) and Steps 1-4 (the paper's improved D\* Lite; its
 //!   wall-clearance costs live in the cost layer).
 
-use super::open_list::{Entry, OpenList};
+use super::g_values::GValues;
+use super::moves::{self, MoveMasks, STEP};
+use super::open_list::OpenList;
+use super::row_divider::RowDivider;
 use super::{Plan, PlanError, PlanStats};
-use crate::cost::{CostMap, LETHAL, SQRT2};
-use std::time::Instant;
+use crate::cost::{CostMap, SQRT2};
 
 /// When `km` exceeds this (cell lengths), all open-list keys are recomputed with `km = 0`.
 pub const KM_REKEY: f64 = 65536.0;
@@ -61,45 +75,12 @@ pub const KM_REKEY: f64 = 65536.0;
 /// Relative margin by which underconsistent keys are lowered (see the module docs).
 const UNDER_MARGIN: f64 = 1e-9;
 
-/// Calls `f(neighbour, step)` for every allowed move out of (equivalently, into) cell `i`, in the
-/// order of [`crate::cost::MOVES`]: both ends not lethal, and for a diagonal both side cells not
-/// lethal (no corner cutting). The relation is symmetric, so the same cells are the predecessors.
+/// Octile distance of a displacement `(dx, dy)` in cells.
 #[inline(always)]
-fn for_each_neighbor(costs: &CostMap, i: usize, mut f: impl FnMut(usize, f64)) {
-    let lv = costs.levels();
-    if lv[i] == LETHAL {
-        return;
-    }
-    let w = costs.width();
-    let (c, r) = (i % w, i / w);
-    let fe = c + 1 < w && lv[i + 1] != LETHAL;
-    let fw = c > 0 && lv[i - 1] != LETHAL;
-    let fs = r + 1 < costs.height() && lv[i + w] != LETHAL;
-    let fn_ = r > 0 && lv[i - w] != LETHAL;
-    if fe {
-        f(i + 1, 1.0);
-    }
-    if fs {
-        f(i + w, 1.0);
-    }
-    if fw {
-        f(i - 1, 1.0);
-    }
-    if fn_ {
-        f(i - w, 1.0);
-    }
-    if fe && fs && lv[i + w + 1] != LETHAL {
-        f(i + w + 1, SQRT2);
-    }
-    if fw && fs && lv[i + w - 1] != LETHAL {
-        f(i + w - 1, SQRT2);
-    }
-    if fw && fn_ && lv[i - w - 1] != LETHAL {
-        f(i - w - 1, SQRT2);
-    }
-    if fe && fn_ && lv[i - w + 1] != LETHAL {
-        f(i - w + 1, SQRT2);
-    }
+fn octile(dx: u32, dy: u32) -> f64 {
+    let (dx, dy) = (f64::from(dx), f64::from(dy));
+    let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
+    hi + (SQRT2 - 1.0) * lo
 }
 
 /// The improved D* Lite planner: built once on a [`CostMap`], then stepped.
@@ -126,14 +107,19 @@ fn for_each_neighbor(costs: &CostMap, i: usize, mut f: impl FnMut(usize, f64)) {
 #[derive(Debug, Clone)]
 pub struct DStarLite {
     costs: CostMap,
-    g: Vec<f64>,
+    g: GValues,
     open: OpenList,
-    start: usize,
-    start_col: usize,
-    start_row: usize,
-    goal: usize,
+    /// Allowed moves of each cell (lazily computed).
+    moves: MoveMasks,
+    /// Index offset of each move.
+    off: [u32; 8],
+    div: RowDivider,
+    start: u32,
+    start_col: u32,
+    start_row: u32,
+    goal: u32,
     /// Start at the last synchronisation of `km`.
-    last: usize,
+    last: u32,
     km: f64,
     found: bool,
     pending: bool,
@@ -143,7 +129,8 @@ pub struct DStarLite {
 impl DStarLite {
     /// A planner from `start` to `goal` on `costs` (moved in; see [`DStarLite::costs`]). No search
     /// is done until [`DStarLite::compute`]. A blocked start or goal is allowed: there is simply
-    /// no path until it is freed.
+    /// no path until it is freed. Construction allocates the per-cell tables as zeroed memory and
+    /// writes none of them: its cost does not grow with the map (beyond the allocation).
     ///
     /// # Errors
     /// [`PlanError::OffMap`] if `start` or `goal` is not a cell of the map,
@@ -156,25 +143,29 @@ impl DStarLite {
         check(start, n, "start")?;
         check(goal, n, "goal")?;
         let mut p = Self {
-            g: vec![f64::INFINITY; n],
+            g: GValues::new(n),
             open: OpenList::new(n),
+            moves: MoveMasks::new(n),
+            off: moves::offsets(costs.width()),
+            div: RowDivider::new(costs.width().max(1) as u32),
             costs,
-            start,
+            start: 0,
             start_col: 0,
             start_row: 0,
-            goal,
-            last: start,
+            goal: 0,
+            last: 0,
             km: 0.0,
             found: false,
             pending: true,
             stats: PlanStats::default(),
         };
-        p.init(start, goal);
+        p.init(start as u32, goal as u32);
         Ok(p)
     }
 
     /// Forgets all search state and plans anew from `start` to `goal` on the current costs,
-    /// reusing the memory (cheaper than building a new planner). Counters are kept.
+    /// reusing what does not depend on them (cheaper than building a new planner). Counters are
+    /// kept.
     ///
     /// # Errors
     /// [`PlanError::OffMap`] if `start` or `goal` is not a cell of the map.
@@ -182,17 +173,17 @@ impl DStarLite {
         let n = self.costs.len();
         check(start, n, "start")?;
         check(goal, n, "goal")?;
-        self.g.fill(f64::INFINITY);
+        self.g.reset();
         self.open.clear();
-        self.init(start, goal);
+        self.init(start as u32, goal as u32);
         Ok(())
     }
 
-    fn init(&mut self, start: usize, goal: usize) {
+    fn init(&mut self, start: u32, goal: u32) {
         self.start = start;
         self.last = start;
         self.goal = goal;
-        (self.start_col, self.start_row) = self.costs.coords(start);
+        (self.start_col, self.start_row) = self.div.coords(start);
         self.km = 0.0;
         self.found = false;
         self.pending = true;
@@ -219,12 +210,12 @@ impl DStarLite {
 
     /// The current start cell.
     pub fn start(&self) -> usize {
-        self.start
+        self.start as usize
     }
 
     /// The goal cell.
     pub fn goal(&self) -> usize {
-        self.goal
+        self.goal as usize
     }
 
     /// The key modifier `km` (cell lengths).
@@ -235,7 +226,7 @@ impl DStarLite {
     /// Current g value of a cell (its estimated cost to the goal, cell lengths; infinite if
     /// unknown or unreachable), or `None` off the map.
     pub fn g(&self, cell: usize) -> Option<f64> {
-        self.g.get(cell).copied()
+        self.g.try_get(cell)
     }
 
     /// Number of vertices in the open list.
@@ -246,8 +237,9 @@ impl DStarLite {
     /// Bytes the planner holds, from the capacities of its buffers (the cost map included).
     pub fn memory_bytes(&self) -> usize {
         std::mem::size_of::<Self>()
-            + self.g.capacity() * std::mem::size_of::<f64>()
+            + self.g.heap_bytes()
             + self.open.heap_bytes()
+            + self.moves.heap_bytes()
             + self.costs.heap_bytes()
     }
 
@@ -257,19 +249,21 @@ impl DStarLite {
     /// [`PlanError::OffMap`] if the cell is not on the map.
     pub fn move_start(&mut self, new_start: usize) -> Result<(), PlanError> {
         check(new_start, self.costs.len(), "start")?;
+        let new_start = new_start as u32;
         if new_start != self.start {
             self.start = new_start;
-            (self.start_col, self.start_row) = self.costs.coords(new_start);
+            (self.start_col, self.start_row) = self.div.coords(new_start);
             self.pending = true;
         }
         Ok(())
     }
 
-    /// Sets the level of cells (`(cell, level)`; [`LETHAL`] blocks a cell, any other level frees it
-    /// with that level's penalty) and updates every vertex whose outgoing edges changed: the cell
-    /// itself (its moves out), its eight neighbours (their moves into it) and, through the corner
-    /// rule, the diagonal moves passing beside it (which join two of those neighbours). Cost
-    /// increases and decreases are both handled by recomputing those vertices' rhs values.
+    /// Sets the level of cells (`(cell, level)`; [`crate::cost::LETHAL`] blocks a cell, any other
+    /// level frees it with that level's penalty) and updates every vertex whose outgoing edges
+    /// changed: the cell itself (its moves out), its eight neighbours (their moves into it) and,
+    /// through the corner rule, the diagonal moves passing beside it (which join two of those
+    /// neighbours). Cost increases and decreases are both handled by recomputing those vertices'
+    /// rhs values. The allowed-move bytes of those cells are recomputed on their next use.
     ///
     /// # Errors
     /// [`PlanError::OffMap`] if a cell is not on the map; then nothing is changed.
@@ -278,18 +272,18 @@ impl DStarLite {
         if let Some(&(bad, _)) = changes.iter().find(|(i, _)| *i >= n) {
             return Err(PlanError::OffMap { what: "changed", index: bad, len: n });
         }
-        let mut affected: Vec<usize> = Vec::new();
-        let w = self.costs.width();
-        let h = self.costs.height();
+        let mut affected: Vec<u32> = Vec::new();
+        let (w, h) = (self.costs.width(), self.costs.height());
         for &(i, level) in changes {
             if self.costs.set_level(i, level) == level {
                 continue;
             }
             self.stats.cells_changed += 1;
             let (c, r) = (i % w, i / w);
+            self.moves.forget_around(w, h, c, r);
             for rr in r.saturating_sub(1)..=(r + 1).min(h - 1) {
                 for cc in c.saturating_sub(1)..=(c + 1).min(w - 1) {
-                    affected.push(rr * w + cc);
+                    affected.push((rr * w + cc) as u32);
                 }
             }
         }
@@ -302,89 +296,12 @@ impl DStarLite {
         self.sync_km();
         for v in affected {
             if v != self.goal {
-                let r = self.compute_rhs(v);
-                self.set_rhs(v, r);
+                let (cv, rv) = self.div.coords(v);
+                let r = self.compute_rhs(v, cv, rv);
+                self.set_rhs(v, cv, rv, r);
             }
         }
         Ok(())
-    }
-
-    /// ComputeShortestPath: brings the g values up to date for the current start, goal and costs.
-    /// Returns whether a path exists. Does no work (and returns false) while the start or the goal is
-    /// blocked.
-    pub fn compute(&mut self) -> bool {
-        let t0 = Instant::now();
-        self.stats.computes += 1;
-        self.pending = false;
-        if self.costs.is_blocked(self.start) || self.costs.is_blocked(self.goal) {
-            self.found = false;
-            self.finish(t0);
-            return false;
-        }
-        self.sync_km();
-        let start = self.start;
-        while let Some(&top) = self.open.top() {
-            let gs = self.g[start];
-            let rhs_s = self.rhs(start);
-            if gs == rhs_s {
-                let start_key = Entry { k1: gs + self.km, rhs: gs, cell: 0, under: false };
-                if !top.before(&start_key) {
-                    break;
-                }
-            }
-            self.stats.heap_pops += 1;
-            let u = top.cell as usize;
-            let gu = self.g[u];
-            let fresh = self.key(u, gu, top.rhs);
-            if top.before(&fresh) {
-                self.open.upsert(fresh);
-                continue;
-            }
-            self.stats.expansions += 1;
-            // u's predecessors (the graph is undirected) and the cost of entering u.
-            let c_in = self.costs.penalty(u);
-            let goal = self.goal;
-            let mut preds = [(0usize, 0.0f64); 8];
-            let mut np = 0;
-            for_each_neighbor(&self.costs, u, |s, step| {
-                preds[np] = (s, step);
-                np += 1;
-            });
-            if gu > top.rhs {
-                // Overconsistent: u's goal distance is now known.
-                let gnew = top.rhs;
-                self.g[u] = gnew;
-                self.open.remove(u);
-                for &(s, step) in &preds[..np] {
-                    if s != goal {
-                        let cand = (step + c_in) + gnew;
-                        if cand < self.rhs(s) {
-                            self.set_rhs(s, cand);
-                        }
-                    }
-                }
-            } else {
-                // Underconsistent: raise u to infinity and repair whoever relied on it.
-                let gold = gu;
-                self.g[u] = f64::INFINITY;
-                self.set_rhs(u, top.rhs);
-                for &(s, step) in &preds[..np] {
-                    if s != goal && self.rhs(s) == (step + c_in) + gold {
-                        let r = self.compute_rhs(s);
-                        self.set_rhs(s, r);
-                    }
-                }
-            }
-        }
-        self.found = self.g[start].is_finite() && self.g[start] == self.rhs(start);
-        self.finish(t0);
-        self.found
-    }
-
-    fn finish(&mut self, t0: Instant) {
-        let dt = t0.elapsed();
-        self.stats.last_compute = dt;
-        self.stats.total_compute += dt;
     }
 
     /// Brings the search up to date ([`DStarLite::compute`]) and returns the path with its cost
@@ -423,7 +340,7 @@ impl DStarLite {
     /// none, or if changes are pending (call [`DStarLite::compute`] first).
     pub fn cost(&self) -> f64 {
         if self.found && !self.pending {
-            self.g[self.start]
+            self.g.get(self.start)
         } else {
             f64::INFINITY
         }
@@ -438,109 +355,31 @@ impl DStarLite {
         if !self.found || self.pending {
             return None;
         }
-        let mut path = vec![self.start];
+        let mut path = vec![self.start as usize];
         let mut cur = self.start;
         while cur != self.goal {
+            let (c, r) = self.div.coords(cur);
+            let mut mask = self.moves.peek(&self.costs, cur, c, r);
             let mut best = f64::INFINITY;
-            let mut next = usize::MAX;
-            for_each_neighbor(&self.costs, cur, |j, step| {
-                let v = (step + self.costs.penalty(j)) + self.g[j];
+            let mut next = u32::MAX;
+            while mask != 0 {
+                let k = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let j = cur.wrapping_add(self.off[k]);
+                let v = (STEP[k] + self.costs.penalty(j as usize)) + self.g.get(j);
                 if v < best {
                     best = v;
                     next = j;
                 }
-            });
-            if next == usize::MAX || self.g[next] >= self.g[cur] {
+            }
+            if next == u32::MAX || self.g.get(next) >= self.g.get(cur) {
                 debug_assert!(false, "D* Lite path descent failed at cell {cur}");
                 return None;
             }
-            path.push(next);
+            path.push(next as usize);
             cur = next;
         }
         Some(path)
-    }
-
-    /// rhs of `v`: stored in its open-list entry if inconsistent, else equal to g.
-    #[inline]
-    fn rhs(&self, v: usize) -> f64 {
-        match self.open.get(v) {
-            Some(e) => e.rhs,
-            None => self.g[v],
-        }
-    }
-
-    /// Sets rhs(v) = r and puts v in, moves it within, or takes it out of the open list.
-    #[inline]
-    fn set_rhs(&mut self, v: usize, r: f64) {
-        self.stats.vertex_updates += 1;
-        let gv = self.g[v];
-        if r == gv {
-            self.open.remove(v);
-        } else {
-            let e = self.key(v, gv, r);
-            if self.open.upsert(e) {
-                self.stats.heap_pushes += 1;
-            }
-        }
-    }
-
-    /// min over successors s' of c(v, s') + g(s').
-    #[inline]
-    fn compute_rhs(&self, v: usize) -> f64 {
-        let mut best = f64::INFINITY;
-        for_each_neighbor(&self.costs, v, |j, step| {
-            let x = (step + self.costs.penalty(j)) + self.g[j];
-            if x < best {
-                best = x;
-            }
-        });
-        best
-    }
-
-    /// Octile distance from the start to `v`.
-    #[inline]
-    fn h(&self, v: usize) -> f64 {
-        let w = self.costs.width();
-        let dx = (v % w).abs_diff(self.start_col) as f64;
-        let dy = (v / w).abs_diff(self.start_row) as f64;
-        let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
-        hi + (SQRT2 - 1.0) * lo
-    }
-
-    #[inline]
-    fn key(&self, v: usize, g: f64, rhs: f64) -> Entry {
-        let h = self.h(v);
-        if g < rhs {
-            let k1 = g + h + self.km - UNDER_MARGIN * (1.0 + g);
-            Entry { k1, rhs, cell: v as u32, under: true }
-        } else {
-            Entry { k1: rhs + h + self.km, rhs, cell: v as u32, under: false }
-        }
-    }
-
-    /// Advances km for a start that moved since the last synchronisation; rekeys if km is large.
-    fn sync_km(&mut self) {
-        if self.last != self.start {
-            self.km += self.costs.octile(self.last, self.start);
-            self.last = self.start;
-        }
-        if self.km > KM_REKEY {
-            self.km = 0.0;
-            let g = &self.g;
-            let (w, sc, sr) = (self.costs.width(), self.start_col, self.start_row);
-            self.open.rekey(|e| {
-                let v = e.cell as usize;
-                let dx = (v % w).abs_diff(sc) as f64;
-                let dy = (v / w).abs_diff(sr) as f64;
-                let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
-                let h = hi + (SQRT2 - 1.0) * lo;
-                if e.under {
-                    g[v] + h - UNDER_MARGIN * (1.0 + g[v])
-                } else {
-                    e.rhs + h
-                }
-            });
-        }
     }
 }
 
@@ -552,36 +391,12 @@ fn check(i: usize, len: usize, what: &'static str) -> Result<(), PlanError> {
     }
 }
 
+mod search;
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cost::MOVES;
-
-    fn xorshift(s: &mut u64) -> u64 {
-        *s ^= *s << 13;
-        *s ^= *s >> 7;
-        *s ^= *s << 17;
-        *s
-    }
-
-    #[test]
-    fn neighbours_match_the_cost_map() {
-        let mut s = 99u64;
-        for _ in 0..50 {
-            let (w, h) = (1 + (xorshift(&mut s) % 7) as usize, 1 + (xorshift(&mut s) % 7) as usize);
-            let blocked: Vec<bool> =
-                (0..w * h).map(|_| xorshift(&mut s).is_multiple_of(3)).collect();
-            let m = CostMap::from_blocked(w, h, &blocked);
-            for i in 0..w * h {
-                let mut mine = Vec::new();
-                for_each_neighbor(&m, i, |j, step| mine.push((j, step)));
-                let theirs: Vec<(usize, f64)> = (0..MOVES.len())
-                    .filter_map(|k| m.neighbor(i, k).map(|j| (j, MOVES[k].2)))
-                    .collect();
-                assert_eq!(mine, theirs, "cell {i} of {w}x{h}");
-            }
-        }
-    }
+    use crate::cost::LETHAL;
 
     #[test]
     fn start_equals_goal() {

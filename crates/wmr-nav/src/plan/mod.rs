@@ -11,7 +11,10 @@
 
 pub mod astar;
 pub mod dstar_lite;
+mod g_values;
+mod moves;
 mod open_list;
+mod row_divider;
 
 pub use astar::{astar, AStarResult};
 pub use dstar_lite::DStarLite;

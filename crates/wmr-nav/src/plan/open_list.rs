@@ -4,18 +4,31 @@
 //! An entry holds the key and the cell's rhs value: in D* Lite a vertex is in the open list exactly
 //! when it is inconsistent (g != rhs), and a consistent vertex has rhs == g, so the rhs value need
 //! only be stored here.
+//!
+//! The first key component is stored as an integer whose order is [`f64::total_cmp`]'s
+//! ([`ordered`]), and the whole key order of [`Entry::before`] is one comparison of two 128-bit
+//! integers: no floating-point compare and no branch on the tie cases in the sift loops.
+//! Positions are stored plus one, so that a zeroed table (untouched memory) means "not in the list".
 
-use std::cmp::Ordering;
-
-/// Position of a cell that is not in the open list.
-pub(crate) const NONE: u32 = u32::MAX;
+/// `x` as an integer with the order of [`f64::total_cmp`]: non-negative values get the sign bit
+/// set, negative ones are bit-inverted.
+#[inline(always)]
+pub(crate) fn ordered(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | 1 << 63
+    }
+}
 
 /// One open-list entry: the key and the vertex's rhs value.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Entry {
-    /// First key component: min(g, rhs) + h(start, s) + km (see `dstar_lite` for the margin).
-    pub k1: f64,
-    /// The vertex's rhs value.
+    /// First key component, min(g, rhs) + h(start, s) + km (see `dstar_lite` for the margin),
+    /// as [`ordered`] gives it.
+    pub k: u64,
+    /// The vertex's rhs value (never negative).
     pub rhs: f64,
     /// The cell.
     pub cell: u32,
@@ -24,19 +37,34 @@ pub(crate) struct Entry {
 }
 
 impl Entry {
-    /// Key order: smaller `k1` first; on equal `k1` underconsistent vertices first; among
-    /// overconsistent vertices with equal `k1` the larger rhs (the one nearer the start) first.
-    #[inline]
-    pub fn before(&self, other: &Entry) -> bool {
-        match self.k1.total_cmp(&other.k1) {
-            Ordering::Less => true,
-            Ordering::Greater => false,
-            Ordering::Equal => match (self.under, other.under) {
-                (true, false) => true,
-                (false, true) | (true, true) => false,
-                (false, false) => self.rhs.total_cmp(&other.rhs) == Ordering::Greater,
-            },
+    /// An entry with first key component `k1`.
+    #[inline(always)]
+    pub fn new(k1: f64, rhs: f64, cell: u32, under: bool) -> Self {
+        Self { k: ordered(k1), rhs, cell, under }
+    }
+
+    /// The tie-breaking part of the key: 0 for an underconsistent vertex, else the inverted bits
+    /// of rhs (at least 2^63, as rhs is not negative), so a larger rhs comes first.
+    #[inline(always)]
+    fn tie(&self) -> u64 {
+        if self.under {
+            0
+        } else {
+            !self.rhs.to_bits()
         }
+    }
+
+    #[inline(always)]
+    fn rank(&self) -> u128 {
+        (u128::from(self.k) << 64) | u128::from(self.tie())
+    }
+
+    /// Key order: smaller first key component first; on equal ones underconsistent vertices
+    /// first; among overconsistent vertices with equal first components the larger rhs (the one
+    /// nearer the start) first.
+    #[inline(always)]
+    pub fn before(&self, other: &Entry) -> bool {
+        self.rank() < other.rank()
     }
 }
 
@@ -52,7 +80,7 @@ pub(crate) struct OpenList {
 impl OpenList {
     /// An empty open list for `n` cells.
     pub fn new(n: usize) -> Self {
-        Self { heap: Vec::new(), pos: vec![NONE; n] }
+        Self { heap: Vec::new(), pos: vec![0; n] }
     }
 
     /// Number of entries.
@@ -69,12 +97,10 @@ impl OpenList {
 
     /// The entry of `cell`, if it is in the list.
     #[inline]
-    pub fn get(&self, cell: usize) -> Option<&Entry> {
-        let p = self.pos[cell];
-        if p == NONE {
-            None
-        } else {
-            Some(&self.heap[p as usize])
+    pub fn get(&self, cell: u32) -> Option<&Entry> {
+        match self.pos[cell as usize] {
+            0 => None,
+            p => Some(&self.heap[p as usize - 1]),
         }
     }
 
@@ -82,14 +108,13 @@ impl OpenList {
     #[inline]
     pub fn upsert(&mut self, e: Entry) -> bool {
         let p = self.pos[e.cell as usize];
-        if p == NONE {
+        if p == 0 {
             let i = self.heap.len();
             self.heap.push(e);
-            self.pos[e.cell as usize] = i as u32;
             self.sift_up(i);
             true
         } else {
-            let i = p as usize;
+            let i = p as usize - 1;
             let old = std::mem::replace(&mut self.heap[i], e);
             if e.before(&old) {
                 self.sift_up(i);
@@ -102,17 +127,16 @@ impl OpenList {
 
     /// Removes the entry of `cell` if present.
     #[inline]
-    pub fn remove(&mut self, cell: usize) {
-        let p = self.pos[cell];
-        if p == NONE {
+    pub fn remove(&mut self, cell: u32) {
+        let p = self.pos[cell as usize];
+        if p == 0 {
             return;
         }
-        let i = p as usize;
-        self.pos[cell] = NONE;
+        let i = p as usize - 1;
+        self.pos[cell as usize] = 0;
         let last = self.heap.pop().expect("an entry at a recorded position");
         if i < self.heap.len() {
             let old = std::mem::replace(&mut self.heap[i], last);
-            self.pos[last.cell as usize] = i as u32;
             if last.before(&old) {
                 self.sift_up(i);
             } else {
@@ -124,7 +148,7 @@ impl OpenList {
     /// Empties the list.
     pub fn clear(&mut self) {
         for e in &self.heap {
-            self.pos[e.cell as usize] = NONE;
+            self.pos[e.cell as usize] = 0;
         }
         self.heap.clear();
     }
@@ -132,7 +156,7 @@ impl OpenList {
     /// Recomputes every key with `f` and restores the heap order.
     pub fn rekey(&mut self, mut f: impl FnMut(&Entry) -> f64) {
         for e in &mut self.heap {
-            e.k1 = f(e);
+            e.k = ordered(f(e));
         }
         for i in (0..self.heap.len()).rev() {
             self.sift_down(i);
@@ -155,11 +179,11 @@ impl OpenList {
                 break;
             }
             self.heap[i] = pe;
-            self.pos[pe.cell as usize] = i as u32;
+            self.pos[pe.cell as usize] = i as u32 + 1;
             i = parent;
         }
         self.heap[i] = e;
-        self.pos[e.cell as usize] = i as u32;
+        self.pos[e.cell as usize] = i as u32 + 1;
     }
 
     #[inline]
@@ -183,20 +207,21 @@ impl OpenList {
                 break;
             }
             self.heap[i] = be;
-            self.pos[be.cell as usize] = i as u32;
+            self.pos[be.cell as usize] = i as u32 + 1;
             i = best;
         }
         self.heap[i] = e;
-        self.pos[e.cell as usize] = i as u32;
+        self.pos[e.cell as usize] = i as u32 + 1;
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::cmp::Ordering;
 
     fn entry(cell: u32, k1: f64) -> Entry {
-        Entry { k1, rhs: 0.0, cell, under: false }
+        Entry::new(k1, 0.0, cell, false)
     }
 
     #[test]
@@ -208,39 +233,90 @@ mod tests {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
-            let cell = (state % 100) as usize;
-            let k = (state >> 20) as f64 % 1000.0;
+            let cell = (state % 100) as u32;
+            let k = (state >> 20) as f64 % 1000.0 - 500.0;
             if state.is_multiple_of(5) {
                 h.remove(cell);
-                keys[cell] = None;
+                keys[cell as usize] = None;
             } else {
-                h.upsert(entry(cell as u32, k));
-                keys[cell] = Some(k);
+                h.upsert(entry(cell, k));
+                keys[cell as usize] = Some(k);
             }
         }
-        let mut expected: Vec<(f64, usize)> =
-            keys.iter().enumerate().filter_map(|(c, k)| k.map(|k| (k, c))).collect();
-        expected.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut expected: Vec<f64> = keys.iter().filter_map(|k| *k).collect();
+        expected.sort_by(f64::total_cmp);
         let mut got = Vec::new();
         while let Some(top) = h.top().copied() {
-            assert_eq!(h.get(top.cell as usize), Some(&top));
-            h.remove(top.cell as usize);
-            got.push(top.k1);
+            assert_eq!(h.get(top.cell), Some(&top));
+            h.remove(top.cell);
+            got.push(top.k);
         }
-        let exp: Vec<f64> = expected.iter().map(|e| e.0).collect();
+        let exp: Vec<u64> = expected.into_iter().map(ordered).collect();
         assert_eq!(got, exp);
-        assert!(h.pos.iter().all(|&p| p == NONE));
+        assert!(h.pos.iter().all(|&p| p == 0));
+    }
+
+    #[test]
+    fn ordered_keeps_the_total_order() {
+        let xs = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -2.5,
+            -1e-9,
+            -0.0,
+            0.0,
+            1e-300,
+            1e-9,
+            1.0,
+            std::f64::consts::SQRT_2,
+            65536.0,
+            1e300,
+            f64::INFINITY,
+        ];
+        for a in xs {
+            for b in xs {
+                assert_eq!(ordered(a).cmp(&ordered(b)), a.total_cmp(&b), "{a} vs {b}");
+            }
+        }
+    }
+
+    /// The key order, written out case by case (the definition of `before`).
+    fn before_by_cases(a: &Entry, b: &Entry, ka: f64, kb: f64) -> bool {
+        match ka.total_cmp(&kb) {
+            Ordering::Less => true,
+            Ordering::Greater => false,
+            Ordering::Equal => match (a.under, b.under) {
+                (true, false) => true,
+                (false, true) | (true, true) => false,
+                (false, false) => a.rhs.total_cmp(&b.rhs) == Ordering::Greater,
+            },
+        }
     }
 
     #[test]
     fn tie_order() {
-        let a = Entry { k1: 5.0, rhs: 2.0, cell: 0, under: false };
-        let b = Entry { k1: 5.0, rhs: 3.0, cell: 1, under: false };
-        let u = Entry { k1: 5.0, rhs: 1.0, cell: 2, under: true };
+        let a = Entry::new(5.0, 2.0, 0, false);
+        let b = Entry::new(5.0, 3.0, 1, false);
+        let u = Entry::new(5.0, 1.0, 2, true);
         assert!(b.before(&a));
         assert!(!a.before(&b));
         assert!(u.before(&a) && u.before(&b));
         assert!(!a.before(&u));
         assert!(!a.before(&a));
+        let ks = [-1e-9, 0.0, 1.0, 5.0, 5.0 + 1e-12];
+        let rhss = [0.0, 1.0, 2.0, f64::INFINITY];
+        let mut all = Vec::new();
+        for &k in &ks {
+            for &r in &rhss {
+                for under in [false, true] {
+                    all.push((Entry::new(k, r, 0, under), k));
+                }
+            }
+        }
+        for (a, ka) in &all {
+            for (b, kb) in &all {
+                assert_eq!(a.before(b), before_by_cases(a, b, *ka, *kb), "{a:?} {b:?}");
+            }
+        }
     }
 }

@@ -1,0 +1,157 @@
+//! Per-cell bytes of allowed moves: bit `k` of a cell's byte is set when move `k` of
+//! [`crate::cost::MOVES`] is allowed out of it (both ends not lethal, on the map, and for a diagonal
+//! both side cells not lethal: the corner rule). The relation is symmetric, so the same bits give
+//! the moves *into* the cell. The planner's inner loop then needs no bounds or corner checks: it
+//! walks the set bits, and a neighbour's index is the cell's plus a fixed offset.
+//!
+//! The bytes are computed lazily, the first time a cell is looked at, so a search touches (and a
+//! map's construction allocates but does not write) only what it needs: a byte holds the mask
+//! XOR [`UNKNOWN`], which is not a possible mask (diagonals without any straight move), so a
+//! zeroed byte means "not computed yet" and the table starts as zeroed memory. When cells change
+//! level, the bytes within one cell of them are forgotten ([`MoveMasks::forget_around`]) and
+//! recomputed on their next use.
+
+use crate::cost::{CostMap, LETHAL, MOVES, SQRT2};
+
+/// Step length of each move, cell lengths, in the order of [`MOVES`].
+pub(crate) const STEP: [f64; 8] = [1.0, 1.0, 1.0, 1.0, SQRT2, SQRT2, SQRT2, SQRT2];
+
+/// A byte no cell can have: the four diagonals without the straight moves they need.
+const UNKNOWN: u8 = 0xF0;
+
+/// The index offset of each move on a map `width` cells wide, as a `u32` to add with wrapping
+/// (the neighbour of an allowed move is always on the map, so the sum is its index).
+pub(crate) fn offsets(width: usize) -> [u32; 8] {
+    MOVES.map(|(dc, dr, _)| (i64::from(dr) * width as i64 + i64::from(dc)) as u32)
+}
+
+/// Column and row of the neighbour of `(col, row)` by move `k` (an allowed one).
+#[inline(always)]
+pub(crate) fn neighbour_coords(col: u32, row: u32, k: usize) -> (u32, u32) {
+    let (dc, dr, _) = MOVES[k];
+    (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr))
+}
+
+/// The mask of cell `i` at `(col, row)`, computed from the levels.
+#[inline]
+pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
+    let lv = costs.levels();
+    if lv[i] == LETHAL {
+        return 0;
+    }
+    let w = costs.width();
+    let e = col + 1 < w && lv[i + 1] != LETHAL;
+    let s = row + 1 < costs.height() && lv[i + w] != LETHAL;
+    let wst = col > 0 && lv[i - 1] != LETHAL;
+    let n = row > 0 && lv[i - w] != LETHAL;
+    let se = e && s && lv[i + w + 1] != LETHAL;
+    let sw = wst && s && lv[i + w - 1] != LETHAL;
+    let nw = wst && n && lv[i - w - 1] != LETHAL;
+    let ne = e && n && lv[i - w + 1] != LETHAL;
+    [e, s, wst, n, se, sw, nw, ne].iter().enumerate().fold(0, |m, (k, &b)| m | (u8::from(b) << k))
+}
+
+/// The lazily computed move bytes of every cell.
+#[derive(Debug, Clone)]
+pub(crate) struct MoveMasks {
+    stored: Vec<u8>,
+}
+
+impl MoveMasks {
+    /// Bytes for `n` cells, none computed (zeroed memory).
+    pub(crate) fn new(n: usize) -> Self {
+        Self { stored: vec![0; n] }
+    }
+
+    /// The mask of cell `i` at `(col, row)`, computed and kept if not known yet.
+    #[inline(always)]
+    pub(crate) fn get(&mut self, costs: &CostMap, i: u32, col: u32, row: u32) -> u8 {
+        let s = self.stored[i as usize];
+        if s != 0 {
+            return s ^ UNKNOWN;
+        }
+        let m = mask_of(costs, i as usize, col as usize, row as usize);
+        self.stored[i as usize] = m ^ UNKNOWN;
+        m
+    }
+
+    /// The mask of cell `i`, without keeping it.
+    #[inline]
+    pub(crate) fn peek(&self, costs: &CostMap, i: u32, col: u32, row: u32) -> u8 {
+        match self.stored[i as usize] {
+            0 => mask_of(costs, i as usize, col as usize, row as usize),
+            s => s ^ UNKNOWN,
+        }
+    }
+
+    /// Forgets the masks of the cells within one cell of `(col, row)` (the only ones a level
+    /// change there can alter: its own moves, the moves into it, and the diagonals beside it).
+    pub(crate) fn forget_around(&mut self, width: usize, height: usize, col: usize, row: usize) {
+        for r in row.saturating_sub(1)..=(row + 1).min(height - 1) {
+            for c in col.saturating_sub(1)..=(col + 1).min(width - 1) {
+                self.stored[r * width + c] = 0;
+            }
+        }
+    }
+
+    /// Bytes held (capacity-based).
+    pub(crate) fn heap_bytes(&self) -> usize {
+        self.stored.capacity()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn xorshift(s: &mut u64) -> u64 {
+        *s ^= *s << 13;
+        *s ^= *s >> 7;
+        *s ^= *s << 17;
+        *s
+    }
+
+    /// The masks, offsets and neighbour coordinates give exactly the moves of
+    /// [`CostMap::neighbor`], before and after random level changes.
+    #[test]
+    fn masks_match_the_cost_map() {
+        let mut s = 99u64;
+        for _ in 0..60 {
+            let (w, h) = (1 + (xorshift(&mut s) % 7) as usize, 1 + (xorshift(&mut s) % 7) as usize);
+            let blocked: Vec<bool> =
+                (0..w * h).map(|_| xorshift(&mut s).is_multiple_of(3)).collect();
+            let mut m = CostMap::from_blocked(w, h, &blocked);
+            let mut masks = MoveMasks::new(w * h);
+            let off = offsets(w);
+            for round in 0..3 {
+                for i in 0..w * h {
+                    let (c, r) = m.coords(i);
+                    let (cu, ru) = (c as u32, r as u32);
+                    let peeked = masks.peek(&m, i as u32, cu, ru);
+                    let mask = masks.get(&m, i as u32, cu, ru);
+                    assert_eq!(peeked, mask);
+                    assert_ne!(mask, UNKNOWN);
+                    let mine: Vec<usize> = (0..8)
+                        .filter(|k| mask >> k & 1 == 1)
+                        .map(|k| {
+                            let j = (i as u32).wrapping_add(off[k]) as usize;
+                            let (nc, nr) = neighbour_coords(cu, ru, k);
+                            assert_eq!(m.coords(j), (nc as usize, nr as usize));
+                            j
+                        })
+                        .collect();
+                    let theirs: Vec<usize> = (0..8).filter_map(|k| m.neighbor(i, k)).collect();
+                    assert_eq!(mine, theirs, "cell {i} of {w}x{h}, round {round}");
+                }
+                // Flip a few cells and forget the masks around them.
+                for _ in 0..3 {
+                    let i = (xorshift(&mut s) as usize) % (w * h);
+                    let lvl = if m.is_blocked(i) { 0 } else { LETHAL };
+                    m.set_level(i, lvl);
+                    let (c, r) = m.coords(i);
+                    masks.forget_around(w, h, c, r);
+                }
+            }
+        }
+    }
+}
