@@ -5,9 +5,14 @@
 //! when it is inconsistent (g != rhs), and a consistent vertex has rhs == g, so the rhs value need
 //! only be stored here.
 //!
-//! The first key component is stored as an integer whose order is [`f64::total_cmp`]'s
-//! ([`ordered`]), and the whole key order of [`Entry::before`] is one comparison of two 128-bit
-//! integers: no floating-point compare and no branch on the tie cases in the sift loops.
+//! # Layout
+//!
+//! The whole key of [`Entry::before`] is one 128-bit integer, the *rank*: the first key component
+//! as an integer with [`f64::total_cmp`]'s order ([`ordered`]) in the high half, the tie-break in
+//! the low half. The tie-break also carries the rhs value and the consistency kind: the bits of
+//! rhs (never negative, so below 2^63) for an underconsistent vertex, their complement (at least
+//! 2^63) for an overconsistent one. The heap is two arrays, ranks and cells (20 bytes an entry):
+//! the sift loops compare plain integers, touch only the ranks, and never branch on tie cases.
 //! Positions are stored plus one, so that a zeroed table (untouched memory) means "not in the list".
 
 /// `x` as an integer with the order of [`f64::total_cmp`]: non-negative values get the sign bit
@@ -43,25 +48,26 @@ impl Entry {
         Self { k: ordered(k1), rhs, cell, under }
     }
 
-    /// The tie-breaking part of the key: 0 for an underconsistent vertex, else the inverted bits
-    /// of rhs (at least 2^63, as rhs is not negative), so a larger rhs comes first.
-    #[inline(always)]
-    fn tie(&self) -> u64 {
-        if self.under {
-            0
-        } else {
-            !self.rhs.to_bits()
-        }
-    }
-
+    /// The rank (see the module docs).
     #[inline(always)]
     fn rank(&self) -> u128 {
-        (u128::from(self.k) << 64) | u128::from(self.tie())
+        let r = self.rhs.to_bits();
+        let tie = if self.under { r } else { !r };
+        (u128::from(self.k) << 64) | u128::from(tie)
+    }
+
+    /// The entry of a rank and a cell.
+    #[inline(always)]
+    fn from_rank(rank: u128, cell: u32) -> Self {
+        let tie = rank as u64;
+        let under = tie >> 63 == 0;
+        let rhs = f64::from_bits(if under { tie } else { !tie });
+        Self { k: (rank >> 64) as u64, rhs, cell, under }
     }
 
     /// Key order: smaller first key component first; on equal ones underconsistent vertices
-    /// first; among overconsistent vertices with equal first components the larger rhs (the one
-    /// nearer the start) first.
+    /// first (the smaller rhs first among them); among overconsistent vertices with equal first
+    /// components the larger rhs (the one nearer the start) first.
     #[inline(always)]
     pub fn before(&self, other: &Entry) -> bool {
         self.rank() < other.rank()
@@ -70,63 +76,65 @@ impl Entry {
 
 const ARITY: usize = 4;
 
-/// Indexed 4-ary min-heap of [`Entry`] ordered by [`Entry::before`].
+/// Indexed 4-ary min-heap of [`Entry`] ordered by [`Entry::before`], as ranks and cells.
 #[derive(Debug, Clone)]
 pub(crate) struct OpenList {
-    heap: Vec<Entry>,
+    ranks: Vec<u128>,
+    cells: Vec<u32>,
     pos: Vec<u32>,
 }
 
 impl OpenList {
     /// An empty open list for `n` cells.
     pub fn new(n: usize) -> Self {
-        Self { heap: Vec::new(), pos: vec![0; n] }
+        Self { ranks: Vec::new(), cells: Vec::new(), pos: vec![0; n] }
     }
 
     /// Number of entries.
     #[inline]
     pub fn len(&self) -> usize {
-        self.heap.len()
+        self.ranks.len()
     }
 
     /// The smallest entry.
-    #[inline]
-    pub fn top(&self) -> Option<&Entry> {
-        self.heap.first()
+    #[inline(always)]
+    pub fn top(&self) -> Option<Entry> {
+        Some(Entry::from_rank(*self.ranks.first()?, self.cells[0]))
     }
 
     /// The entry of `cell`, if it is in the list.
-    #[inline]
-    pub fn get(&self, cell: u32) -> Option<&Entry> {
+    #[inline(always)]
+    pub fn get(&self, cell: u32) -> Option<Entry> {
         match self.pos[cell as usize] {
             0 => None,
-            p => Some(&self.heap[p as usize - 1]),
+            p => Some(Entry::from_rank(self.ranks[p as usize - 1], cell)),
         }
     }
 
-    /// Inserts `e`, or replaces the entry of the same cell.
-    #[inline]
+    /// Inserts `e`, or replaces the entry of the same cell. Returns true for an insertion.
+    #[inline(always)]
     pub fn upsert(&mut self, e: Entry) -> bool {
+        let rank = e.rank();
         let p = self.pos[e.cell as usize];
         if p == 0 {
-            let i = self.heap.len();
-            self.heap.push(e);
-            self.sift_up(i);
+            let i = self.ranks.len();
+            self.ranks.push(rank);
+            self.cells.push(e.cell);
+            self.sift_up(i, rank, e.cell);
             true
         } else {
             let i = p as usize - 1;
-            let old = std::mem::replace(&mut self.heap[i], e);
-            if e.before(&old) {
-                self.sift_up(i);
+            if rank < self.ranks[i] {
+                self.sift_up(i, rank, e.cell);
             } else {
-                self.sift_down(i);
+                self.sift_down(i, rank, e.cell);
             }
             false
         }
     }
 
     /// Removes the entry of `cell` if present.
-    #[inline]
+    #[inline(always)]
     pub fn remove(&mut self, cell: u32) {
         let p = self.pos[cell as usize];
         if p == 0 {
@@ -134,62 +142,70 @@ impl OpenList {
         }
         let i = p as usize - 1;
         self.pos[cell as usize] = 0;
-        let last = self.heap.pop().expect("an entry at a recorded position");
-        if i < self.heap.len() {
-            let old = std::mem::replace(&mut self.heap[i], last);
-            if last.before(&old) {
-                self.sift_up(i);
+        let (Some(rank), Some(last)) = (self.ranks.pop(), self.cells.pop()) else {
+            unreachable!("an entry at a recorded position");
+        };
+        if i < self.ranks.len() {
+            if rank < self.ranks[i] {
+                self.sift_up(i, rank, last);
             } else {
-                self.sift_down(i);
+                self.sift_down(i, rank, last);
             }
         }
     }
 
     /// Empties the list.
     pub fn clear(&mut self) {
-        for e in &self.heap {
-            self.pos[e.cell as usize] = 0;
+        for &c in &self.cells {
+            self.pos[c as usize] = 0;
         }
-        self.heap.clear();
+        self.ranks.clear();
+        self.cells.clear();
     }
 
-    /// Recomputes every key with `f` and restores the heap order.
+    /// Recomputes every first key component with `f` and restores the heap order.
     pub fn rekey(&mut self, mut f: impl FnMut(&Entry) -> f64) {
-        for e in &mut self.heap {
-            e.k = ordered(f(e));
+        for (r, &c) in self.ranks.iter_mut().zip(&self.cells) {
+            let mut e = Entry::from_rank(*r, c);
+            e.k = ordered(f(&e));
+            *r = e.rank();
         }
-        for i in (0..self.heap.len()).rev() {
-            self.sift_down(i);
+        for i in (0..self.ranks.len()).rev() {
+            self.sift_down(i, self.ranks[i], self.cells[i]);
         }
     }
 
     /// Bytes held (capacity-based).
     pub fn heap_bytes(&self) -> usize {
-        self.heap.capacity() * std::mem::size_of::<Entry>()
+        self.ranks.capacity() * std::mem::size_of::<u128>()
+            + self.cells.capacity() * std::mem::size_of::<u32>()
             + self.pos.capacity() * std::mem::size_of::<u32>()
     }
 
-    #[inline]
-    fn sift_up(&mut self, mut i: usize) {
-        let e = self.heap[i];
+    /// Moves the hole at `i` up until `rank` fits, and puts `(rank, cell)` there.
+    #[inline(always)]
+    fn sift_up(&mut self, mut i: usize, rank: u128, cell: u32) {
         while i > 0 {
             let parent = (i - 1) / ARITY;
-            let pe = self.heap[parent];
-            if !e.before(&pe) {
+            let pr = self.ranks[parent];
+            if rank >= pr {
                 break;
             }
-            self.heap[i] = pe;
-            self.pos[pe.cell as usize] = i as u32 + 1;
+            self.ranks[i] = pr;
+            let pc = self.cells[parent];
+            self.cells[i] = pc;
+            self.pos[pc as usize] = i as u32 + 1;
             i = parent;
         }
-        self.heap[i] = e;
-        self.pos[e.cell as usize] = i as u32 + 1;
+        self.ranks[i] = rank;
+        self.cells[i] = cell;
+        self.pos[cell as usize] = i as u32 + 1;
     }
 
-    #[inline]
-    fn sift_down(&mut self, mut i: usize) {
-        let n = self.heap.len();
-        let e = self.heap[i];
+    /// Moves the hole at `i` down until `rank` fits, and puts `(rank, cell)` there.
+    #[inline(always)]
+    fn sift_down(&mut self, mut i: usize, rank: u128, cell: u32) {
+        let n = self.ranks.len();
         loop {
             let first = i * ARITY + 1;
             if first >= n {
@@ -197,21 +213,26 @@ impl OpenList {
             }
             let last = (first + ARITY).min(n);
             let mut best = first;
+            let mut br = self.ranks[first];
             for c in first + 1..last {
-                if self.heap[c].before(&self.heap[best]) {
+                let r = self.ranks[c];
+                if r < br {
                     best = c;
+                    br = r;
                 }
             }
-            let be = self.heap[best];
-            if !be.before(&e) {
+            if br >= rank {
                 break;
             }
-            self.heap[i] = be;
-            self.pos[be.cell as usize] = i as u32 + 1;
+            self.ranks[i] = br;
+            let bc = self.cells[best];
+            self.cells[i] = bc;
+            self.pos[bc as usize] = i as u32 + 1;
             i = best;
         }
-        self.heap[i] = e;
-        self.pos[e.cell as usize] = i as u32 + 1;
+        self.ranks[i] = rank;
+        self.cells[i] = cell;
+        self.pos[cell as usize] = i as u32 + 1;
     }
 }
 
@@ -246,8 +267,8 @@ mod tests {
         let mut expected: Vec<f64> = keys.iter().filter_map(|k| *k).collect();
         expected.sort_by(f64::total_cmp);
         let mut got = Vec::new();
-        while let Some(top) = h.top().copied() {
-            assert_eq!(h.get(top.cell), Some(&top));
+        while let Some(top) = h.top() {
+            assert_eq!(h.get(top.cell), Some(top));
             h.remove(top.cell);
             got.push(top.k);
         }
@@ -287,7 +308,8 @@ mod tests {
             Ordering::Greater => false,
             Ordering::Equal => match (a.under, b.under) {
                 (true, false) => true,
-                (false, true) | (true, true) => false,
+                (false, true) => false,
+                (true, true) => a.rhs.total_cmp(&b.rhs) == Ordering::Less,
                 (false, false) => a.rhs.total_cmp(&b.rhs) == Ordering::Greater,
             },
         }
@@ -303,6 +325,9 @@ mod tests {
         assert!(u.before(&a) && u.before(&b));
         assert!(!a.before(&u));
         assert!(!a.before(&a));
+        for e in [a, b, u, Entry::new(-1e-9, f64::INFINITY, 7, true)] {
+            assert_eq!(Entry::from_rank(e.rank(), e.cell), e);
+        }
         let ks = [-1e-9, 0.0, 1.0, 5.0, 5.0 + 1e-12];
         let rhss = [0.0, 1.0, 2.0, f64::INFINITY];
         let mut all = Vec::new();

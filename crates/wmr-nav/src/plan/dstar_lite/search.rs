@@ -27,7 +27,7 @@ impl DStarLite {
         }
         self.sync_km();
         let start = self.start;
-        while let Some(&top) = self.open.top() {
+        while let Some(top) = self.open.top() {
             let gs = self.g.get(start);
             if gs == self.rhs(start) {
                 let start_key = Entry::new(gs + self.km, gs, 0, false);
