@@ -111,19 +111,36 @@ impl OpenList {
         }
     }
 
+    /// Where `cell` is: 0 if it is not in the list, else its heap index plus one.
+    #[inline(always)]
+    pub fn slot(&self, cell: u32) -> u32 {
+        self.pos[cell as usize]
+    }
+
+    /// The rhs value of the entry at a (non-zero) slot.
+    #[inline(always)]
+    pub fn rhs_at(&self, slot: u32) -> f64 {
+        Entry::from_rank(self.ranks[slot as usize - 1], 0).rhs
+    }
+
     /// Inserts `e`, or replaces the entry of the same cell. Returns true for an insertion.
     #[inline(always)]
     pub fn upsert(&mut self, e: Entry) -> bool {
+        self.upsert_at(self.pos[e.cell as usize], e)
+    }
+
+    /// [`OpenList::upsert`] for a cell whose slot (see [`OpenList::slot`]) is known.
+    #[inline(always)]
+    pub fn upsert_at(&mut self, slot: u32, e: Entry) -> bool {
         let rank = e.rank();
-        let p = self.pos[e.cell as usize];
-        if p == 0 {
+        if slot == 0 {
             let i = self.ranks.len();
             self.ranks.push(rank);
             self.cells.push(e.cell);
             self.sift_up(i, rank, e.cell);
             true
         } else {
-            let i = p as usize - 1;
+            let i = slot as usize - 1;
             if rank < self.ranks[i] {
                 self.sift_up(i, rank, e.cell);
             } else {
@@ -131,6 +148,45 @@ impl OpenList {
             }
             false
         }
+    }
+
+    /// Removes the smallest entry (as [`OpenList::remove`] of the top's cell, with fewer
+    /// comparisons: the hole left at the root goes down to a leaf along the smaller children,
+    /// and the last entry is sifted up from there, usually by no level at all).
+    #[inline(always)]
+    pub fn pop_top(&mut self) {
+        let Some(&top) = self.cells.first() else { return };
+        self.pos[top as usize] = 0;
+        let (Some(rank), Some(last)) = (self.ranks.pop(), self.cells.pop()) else {
+            unreachable!("a top entry");
+        };
+        let n = self.ranks.len();
+        if n == 0 {
+            return;
+        }
+        let mut i = 0;
+        loop {
+            let first = i * ARITY + 1;
+            if first >= n {
+                break;
+            }
+            let last_child = (first + ARITY).min(n);
+            let mut best = first;
+            let mut br = self.ranks[first];
+            for c in first + 1..last_child {
+                let r = self.ranks[c];
+                if r < br {
+                    best = c;
+                    br = r;
+                }
+            }
+            self.ranks[i] = br;
+            let bc = self.cells[best];
+            self.cells[i] = bc;
+            self.pos[bc as usize] = i as u32 + 1;
+            i = best;
+        }
+        self.sift_up(i, rank, last);
     }
 
     /// Removes the entry of `cell` if present.
@@ -269,7 +325,15 @@ mod tests {
         let mut got = Vec::new();
         while let Some(top) = h.top() {
             assert_eq!(h.get(top.cell), Some(top));
-            h.remove(top.cell);
+            assert_eq!(h.slot(top.cell), 1);
+            assert_eq!(h.rhs_at(1), top.rhs);
+            // Both ways of taking the top out, in turn.
+            if got.len() % 2 == 0 {
+                h.remove(top.cell);
+            } else {
+                h.pop_top();
+            }
+            assert_eq!(h.get(top.cell), None);
             got.push(top.k);
         }
         let exp: Vec<u64> = expected.into_iter().map(ordered).collect();

@@ -67,20 +67,31 @@ impl DStarLite {
     #[inline(always)]
     fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: f64) {
         self.g.set(u, gnew);
-        self.open.remove(u);
+        self.open.pop_top();
         let c_in = self.costs.penalty(u as usize);
         let mut mask = self.moves.get(&self.costs, u, cu, ru);
         while mask != 0 {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
+            // No test for the goal: its rhs is always 0 and a candidate at least 1, so it is
+            // never lowered here.
             let s = u.wrapping_add(self.off[k]);
-            if s == self.goal {
-                continue;
-            }
             let cand = (STEP[k] + c_in) + gnew;
-            if cand < self.rhs(s) {
-                let (cs, rs) = neighbour_coords(cu, ru, k);
-                self.set_rhs(s, cs, rs, cand);
+            // One position lookup serves both the rhs test and the update (set_rhs, inlined).
+            let slot = self.open.slot(s);
+            let gs = self.g.get(s);
+            let rhs_s = if slot == 0 { gs } else { self.open.rhs_at(slot) };
+            if cand < rhs_s {
+                self.stats.vertex_updates += 1;
+                if cand == gs {
+                    self.open.remove(s);
+                } else {
+                    let (cs, rs) = neighbour_coords(cu, ru, k);
+                    let e = self.key_at(s, cs, rs, gs, cand);
+                    if self.open.upsert_at(slot, e) {
+                        self.stats.heap_pushes += 1;
+                    }
+                }
             }
         }
     }
@@ -96,7 +107,8 @@ impl DStarLite {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             let s = u.wrapping_add(self.off[k]);
-            if s != self.goal && self.rhs(s) == (STEP[k] + c_in) + gold {
+            // The goal's rhs (0) never equals a positive cost: it is never recomputed here.
+            if self.rhs(s) == (STEP[k] + c_in) + gold {
                 let (cs, rs) = neighbour_coords(cu, ru, k);
                 let r = self.compute_rhs(s, cs, rs);
                 self.set_rhs(s, cs, rs, r);
