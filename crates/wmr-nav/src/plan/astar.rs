@@ -5,6 +5,9 @@
 //! Ties on f are broken in favour of the larger g (the node nearer the goal), then by insertion
 //! order, so results are deterministic.
 //!
+//! Its per-cell tables start as zeroed memory (g stored XOR the bits of `+inf`, parents plus
+//! one), so a search on a large map pays for the cells it reaches, not for filling the map.
+//!
 //! # References
 //! P. E. Hart, N. J. Nilsson, B. Raphael, *A Formal Basis for the Heuristic Determination of
 //! Minimum Cost Paths*, IEEE Trans. SSC 4(2), 1968.
@@ -90,17 +93,20 @@ pub fn astar(costs: &CostMap, start: usize, goal: usize) -> Result<AStarResult, 
     if costs.is_blocked(start) || costs.is_blocked(goal) {
         return Ok(AStarResult { found: None, expansions: 0 });
     }
-    let mut g = vec![f64::INFINITY; n];
-    let mut parent = vec![usize::MAX; n];
+    // g as bits XOR those of +inf, parent plus one: zeroed tables mean "unreached".
+    const INF: u64 = 0x7ff0_0000_0000_0000;
+    let mut g_bits = vec![0u64; n];
+    let g = |bits: &[u64], i: usize| f64::from_bits(bits[i] ^ INF);
+    let mut parent = vec![0usize; n];
     let mut closed = vec![false; n];
     let mut open = BinaryHeap::new();
     let mut seq = 0u64;
     let mut expansions = 0u64;
-    g[start] = 0.0;
+    g_bits[start] = 0f64.to_bits() ^ INF;
     open.push(Node { f: costs.octile(start, goal), g: 0.0, seq, cell: start });
     while let Some(node) = open.pop() {
         let u = node.cell;
-        if closed[u] || node.g > g[u] {
+        if closed[u] || node.g > g(&g_bits, u) {
             continue;
         }
         closed[u] = true;
@@ -109,18 +115,18 @@ pub fn astar(costs: &CostMap, start: usize, goal: usize) -> Result<AStarResult, 
             let mut path = vec![goal];
             let mut c = goal;
             while c != start {
-                c = parent[c];
+                c = parent[c] - 1;
                 path.push(c);
             }
             path.reverse();
-            return Ok(AStarResult { found: Some((path, g[goal])), expansions });
+            return Ok(AStarResult { found: Some((path, g(&g_bits, goal))), expansions });
         }
         for m in 0..MOVES.len() {
             if let Some((v, c)) = costs.successor(u, m) {
-                let gv = g[u] + c;
-                if gv < g[v] {
-                    g[v] = gv;
-                    parent[v] = u;
+                let gv = node.g + c;
+                if gv < g(&g_bits, v) {
+                    g_bits[v] = gv.to_bits() ^ INF;
+                    parent[v] = u + 1;
                     seq += 1;
                     open.push(Node { f: gv + costs.octile(v, goal), g: gv, seq, cell: v });
                 }
