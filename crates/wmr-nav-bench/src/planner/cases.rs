@@ -72,28 +72,43 @@ pub(crate) fn building_case(
     let layer = wmr_nav::cost::build(&grid, &CostParams::default(), params.unknown_blocked)
         .map_err(|source| BenchError::Cost { spec: spec.to_string(), source })?;
     let costs = layer.costmap().clone();
+    let scens = seeded_pairs(&costs, pairs + 1, seed ^ fxhash(name))
+        .into_iter()
+        .enumerate()
+        .map(|(k, (start, goal, optimal))| Scenario {
+            line: k + 1,
+            bucket: 0,
+            map_name: name.to_string(),
+            width: costs.width(),
+            height: costs.height(),
+            start,
+            goal,
+            optimal,
+            optimal_decimals: 16,
+        })
+        .collect();
+    Ok(MapCase { name: name.to_string(), path: PathBuf::from(spec), costs, scens })
+}
+
+/// Up to `n` seeded random pairs of free cells joined by a path: `(start, goal, cost)`, the cost
+/// from our A* (at most `50 n` pairs are tried).
+pub(crate) fn seeded_pairs(
+    costs: &CostMap,
+    n: usize,
+    seed: u64,
+) -> Vec<((usize, usize), (usize, usize), f64)> {
     let free: Vec<usize> = (0..costs.len()).filter(|&i| !costs.is_blocked(i)).collect();
-    let mut rng = Rng::new(seed ^ fxhash(name));
-    let mut scens = Vec::new();
+    let mut rng = Rng::new(seed);
+    let mut out = Vec::new();
     let mut tries = 0;
-    while scens.len() < pairs + 1 && tries < 50 * (pairs + 1) && !free.is_empty() {
+    while out.len() < n && tries < 50 * n && !free.is_empty() {
         tries += 1;
         let (s, g) = (free[rng.below(free.len())], free[rng.below(free.len())]);
-        if let Some((_, c)) = astar(&costs, s, g).ok().and_then(|r| r.found) {
-            scens.push(Scenario {
-                line: scens.len() + 1,
-                bucket: 0,
-                map_name: name.to_string(),
-                width: costs.width(),
-                height: costs.height(),
-                start: costs.coords(s),
-                goal: costs.coords(g),
-                optimal: c,
-                optimal_decimals: 16,
-            });
+        if let Some((_, c)) = astar(costs, s, g).ok().and_then(|r| r.found) {
+            out.push((costs.coords(s), costs.coords(g), c));
         }
     }
-    Ok(MapCase { name: name.to_string(), path: PathBuf::from(spec), costs, scens })
+    out
 }
 
 /// The seeded sample of `k` scenario indices (among those with a path), plus the longest; and

@@ -15,15 +15,21 @@
 //! the centre of the smallest map in a child process with a time budget (see [`PeerCommand`]).
 //!
 //! (c) **Memory**: all bytes allocated by D* Lite (its cost map included) during construction and
-//! the first plan, at the peak, per cell, through [`crate::alloc`]; ns per expansion.
+//! the first plan, at the peak, per cell, through [`crate::alloc`]; ns per expansion, for first
+//! plans and for replanning separately.
+//!
+//! (d) **Scaling** ([`scaling()`], a run of its own): the first plan's time against the map's size,
+//! 10^3 to 10^7 cells, building maps refined to 5 cm and 2.5 cm included.
 //!
 //! [`run`] returns a [`PlannerReport`]; its `cost_disagreements` is the benchmark's verdict.
 
 mod cases;
 mod first_plan;
 mod peer;
+mod refine;
 mod replay;
 mod result;
+mod scaling;
 mod world;
 
 #[cfg(test)]
@@ -31,6 +37,7 @@ mod tests;
 
 pub use peer::PeerCommand;
 pub use result::{LongestScenario, MapRow, PeerRow, PlannerReport, ReplanningRun};
+pub use scaling::{scaling, ScalingRow};
 pub use world::Setup;
 
 use crate::stats::{median, ratio};
@@ -206,10 +213,13 @@ fn building_cases(movingai_dir: &Path, opts: &Options) -> Result<Vec<MapCase>, B
 #[derive(Debug, Default)]
 struct Totals {
     disagreements: usize,
-    d_ratios: Vec<f64>,
+    d_ratios: Vec<(f64, String)>,
     a_ratios: Vec<f64>,
     dstar_compute_s: f64,
     dstar_exp: u64,
+    /// D* Lite's compute time and expansions over all replanning runs.
+    replan_compute_s: f64,
+    replan_exp: u64,
     bytes_per_cell: f64,
     berlin_longest_ms: Option<f64>,
     /// Per set-up: D* Lite s, A* s, D* Lite expansions, A* expansions.
@@ -219,7 +229,7 @@ struct Totals {
 impl Totals {
     fn add_first_plan(&mut self, name: &str, fp: &FirstPlan) {
         self.disagreements += fp.disagreements + fp.mismatched_optimal;
-        self.d_ratios.push(ratio(fp.dstar_s, fp.pf_s));
+        self.d_ratios.push((ratio(fp.dstar_s, fp.pf_s), name.to_string()));
         self.a_ratios.push(ratio(fp.astar_s, fp.pf_s));
         self.dstar_compute_s += fp.dstar_compute_s;
         self.dstar_exp += fp.dstar_exp;
@@ -231,6 +241,8 @@ impl Totals {
 
     fn add_replanning(&mut self, setup: Setup, r: &replay::Replay) {
         self.disagreements += r.disagreements;
+        self.replan_compute_s += r.dstar_compute_s;
+        self.replan_exp += r.dstar_exp;
         let t = &mut self.replanning[setup as usize];
         t.0 += r.dstar_s;
         t.1 += r.astar_s;
@@ -245,15 +257,24 @@ impl Totals {
         largest: Option<String>,
     ) -> PlannerReport {
         let [b1, b2] = self.replanning;
+        let worst = self
+            .d_ratios
+            .iter()
+            .filter(|r| r.0.is_finite())
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .cloned();
         PlannerReport {
             peer,
-            first_plan_ratio_vs_pathfinding: median(self.d_ratios),
+            first_plan_ratio_vs_pathfinding: median(self.d_ratios.iter().map(|r| r.0).collect()),
+            first_plan_ratio_vs_pathfinding_max: worst.as_ref().map_or(f64::NAN, |w| w.0),
+            first_plan_ratio_vs_pathfinding_max_map: worst.map(|w| w.1),
             astar_ratio_vs_pathfinding: median(self.a_ratios),
             replan_time_ratio_vs_repeated_astar: ratio(b1.0, b1.1),
             replan_expansion_ratio_vs_repeated_astar: ratio(b1.2 as f64, b1.3 as f64),
             replan_time_ratio_vs_repeated_astar_known_map: ratio(b2.0, b2.1),
             replan_expansion_ratio_vs_repeated_astar_known_map: ratio(b2.2 as f64, b2.3 as f64),
             ns_per_expansion: self.dstar_compute_s * 1e9 / self.dstar_exp.max(1) as f64,
+            ns_per_expansion_replanning: ratio(self.replan_compute_s * 1e9, self.replan_exp as f64),
             bytes_per_cell: self.bytes_per_cell,
             bytes_per_cell_map: largest,
             berlin_0_1024_longest_ms: self.berlin_longest_ms,

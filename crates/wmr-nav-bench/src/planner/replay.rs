@@ -26,6 +26,8 @@ pub(crate) struct Replay {
     pub(crate) replans: usize,
     pub(crate) reached: bool,
     pub(crate) dstar_s: f64,
+    /// D* Lite's `compute` alone (no `move_start` or `update_cells`).
+    pub(crate) dstar_compute_s: f64,
     pub(crate) astar_s: f64,
     pub(crate) dstar_exp: u64,
     pub(crate) astar_exp: u64,
@@ -123,6 +125,7 @@ fn replan(
     let found = planner.compute();
     res.dstar_s += t.elapsed().as_secs_f64();
     res.dstar_exp += planner.stats().expansions - before.expansions;
+    res.dstar_compute_s += (planner.stats().total_compute - before.total_compute).as_secs_f64();
     res.replans += 1;
     let d_cost = found.then(|| planner.cost());
     if with_astar {

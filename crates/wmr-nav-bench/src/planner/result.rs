@@ -11,6 +11,10 @@ pub struct PlannerReport {
     pub peer: Vec<PeerRow>,
     /// First plan, median over the maps of D* Lite's time / `pathfinding`'s.
     pub first_plan_ratio_vs_pathfinding: f64,
+    /// First plan, the largest over the maps of D* Lite's time / `pathfinding`'s.
+    pub first_plan_ratio_vs_pathfinding_max: f64,
+    /// The map of that largest ratio.
+    pub first_plan_ratio_vs_pathfinding_max_map: Option<String>,
     /// First plan, median over the maps of our A*'s time / `pathfinding`'s.
     pub astar_ratio_vs_pathfinding: f64,
     /// Replanning (b1, freespace), whole runs summed: D* Lite time / repeated A* time.
@@ -23,6 +27,9 @@ pub struct PlannerReport {
     pub replan_expansion_ratio_vs_repeated_astar_known_map: f64,
     /// D* Lite's first plans, compute only: ns per expansion.
     pub ns_per_expansion: f64,
+    /// D* Lite's replans over all replanning runs, compute only (no `update_cells`): ns per
+    /// expansion.
+    pub ns_per_expansion_replanning: f64,
     /// Bytes per cell on the largest map (see [`MapRow::bytes_per_cell`]).
     pub bytes_per_cell: f64,
     /// The largest map.

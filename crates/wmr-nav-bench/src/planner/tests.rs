@@ -143,8 +143,11 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
             "bytes_per_cell_map",
             "cost_disagreements",
             "first_plan_ratio_vs_pathfinding",
+            "first_plan_ratio_vs_pathfinding_max",
+            "first_plan_ratio_vs_pathfinding_max_map",
             "maps",
             "ns_per_expansion",
+            "ns_per_expansion_replanning",
             "peer",
             "replan_expansion_ratio_vs_repeated_astar",
             "replan_expansion_ratio_vs_repeated_astar_known_map",
@@ -153,6 +156,9 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
         ]
     );
     assert_eq!(v["bytes_per_cell_map"], "floor-band");
+    assert_eq!(v["first_plan_ratio_vs_pathfinding_max_map"], "floor-band");
+    assert_eq!(v["first_plan_ratio_vs_pathfinding_max"], v["first_plan_ratio_vs_pathfinding"]);
+    assert!(report.ns_per_expansion_replanning > 0.0, "replanning expanded something");
     assert!(v["bytes_per_cell"].is_null());
     assert_eq!(
         keys(&v["maps"][0]),
@@ -250,4 +256,18 @@ fn peer_rows_serialise_with_their_fields() {
     assert_eq!(v["crate"], PEER_CRATE);
     assert!(v["peer_first_plan_ms"].is_null());
     assert_eq!(v.as_object().unwrap().len(), 14);
+}
+
+#[test]
+fn the_scaling_run_without_data_plans_the_floor_and_agrees() {
+    let dir = std::env::temp_dir().join(format!("wmr-nav-bench-scaling-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let opts = Options { quick: true, ..Options::default() };
+    let rows = super::scaling(&dir, &opts, &mut |_| {}).unwrap();
+    let _ = std::fs::remove_dir(&dir);
+    assert_eq!(rows.len(), 1);
+    let r = &rows[0];
+    assert_eq!((r.map.as_str(), r.cells, r.plans), ("floor-band", 6300, 4));
+    assert_eq!(r.cost_disagreements, 0);
+    assert!(r.dstar_expansions > 0.0 && r.dstar_ms > 0.0 && r.pathfinding_ms > 0.0);
 }

@@ -1,11 +1,15 @@
 //! `wmr-nav bench planner [--json]`: the planner benchmark of `wmr_nav_bench::planner` (first
 //! plans against `pathfinding`, replanning runs against repeated A*, memory, the external
-//! incremental peer), printed as a table. Exit 1 if any cost disagreement is found.
+//! incremental peer), printed as a table; with `--scaling`, the scaling run instead (time per first
+//! plan against map cells, 10^3 to 10^7, optionally drawn with `--figure DIR`). Exit 1 if any cost
+//! disagreement is found.
 
 use crate::common::GlobalArgs;
 use anyhow::Context;
 use std::process::ExitCode;
-use wmr_nav_bench::planner::{self, MapRow, Options, PeerCommand, PlannerReport, Progress, Setup};
+use wmr_nav_bench::planner::{
+    self, MapRow, Options, PeerCommand, PlannerReport, Progress, ScalingRow, Setup,
+};
 
 /// Options of `wmr-nav bench planner`.
 #[derive(Debug, clap::Args)]
@@ -29,6 +33,13 @@ pub struct Args {
     /// Wall-clock budget of the external D* Lite peer per navigation run, seconds.
     #[arg(long, default_value_t = 30.0, value_name = "S")]
     pub peer_budget: f64,
+    /// Run the scaling benchmark instead: first plans on maps of 10^3 to 10^7 cells (building maps
+    /// refined to 5 cm and 2.5 cm included).
+    #[arg(long)]
+    pub scaling: bool,
+    /// With `--scaling`: write the figure `planner-scaling.svg` / `.png` into this folder.
+    #[arg(long, value_name = "DIR", requires = "scaling")]
+    pub figure: Option<std::path::PathBuf>,
     /// Internal: replay one navigation run with the external peer (child process).
     #[arg(long, hide = true, value_name = "SPEC")]
     pub peer_run: Option<String>,
@@ -66,6 +77,9 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         peer,
         seed: g.seed.unwrap_or(1),
     };
+    if a.scaling {
+        return run_scaling(g, &dir, &opts, a.figure.as_deref());
+    }
     if !g.json {
         print_header(if opts.quick { 1 } else { opts.reps })?;
     }
@@ -76,6 +90,57 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
         print_summary(&report)?;
     }
     Ok(if report.cost_disagreements == 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
+}
+
+/// The scaling run: a table (or JSON) and, if asked, the figure.
+fn run_scaling(
+    g: &GlobalArgs,
+    dir: &std::path::Path,
+    opts: &Options,
+    figure: Option<&std::path::Path>,
+) -> anyhow::Result<ExitCode> {
+    let rows = planner::scaling(dir, opts, &mut |p| progress(&p, true))?;
+    if g.json {
+        outln!("{}", serde_json::to_string(&rows)?);
+    } else {
+        outln!(
+            "{:<30} {:>10} {:>7} {:>10} {:>10} {:>10} {:>6} {:>8} {:>6}",
+            "map",
+            "cells",
+            "res m",
+            "D*L ms",
+            "A* ms",
+            "pf ms",
+            "D*/pf",
+            "ns/exp",
+            "B/cell"
+        );
+        for r in &rows {
+            outln!("{}", scaling_line(r));
+        }
+        outln!("times: means per first plan (D* Lite: construction + compute)");
+    }
+    if let Some(dir) = figure {
+        wmr_nav_report::create_out_dir(dir)?;
+        crate::figures::save(&crate::figures::scaling_figure(&rows), dir, "planner-scaling")?;
+    }
+    let bad: usize = rows.iter().map(|r| r.cost_disagreements).sum();
+    Ok(if bad == 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
+}
+
+fn scaling_line(r: &ScalingRow) -> String {
+    format!(
+        "{:<30} {:>10} {:>7} {:>10.3} {:>10.3} {:>10.3} {:>6.2} {:>8.1} {:>6.1}",
+        r.map,
+        r.cells,
+        r.resolution_m.map_or("-".to_string(), |x| format!("{x:.3}")),
+        r.dstar_ms,
+        r.astar_ms,
+        r.pathfinding_ms,
+        r.first_plan_ratio_vs_pathfinding,
+        r.ns_per_expansion,
+        r.bytes_per_cell
+    )
 }
 
 /// Progress on stderr; in a table run, each map's line on stdout when it is done.
@@ -176,9 +241,11 @@ fn print_summary(r: &PlannerReport) -> anyhow::Result<()> {
         );
     }
     outln!(
-        "\nfirst plan, median over maps: D* Lite / pathfinding {:.3}, our A* / pathfinding {:.3}",
+        "\nfirst plan, median over maps: D* Lite / pathfinding {:.3}, our A* / pathfinding {:.3}; largest D* Lite / pathfinding {:.3} ({})",
         r.first_plan_ratio_vs_pathfinding,
-        r.astar_ratio_vs_pathfinding
+        r.astar_ratio_vs_pathfinding,
+        r.first_plan_ratio_vs_pathfinding_max,
+        r.first_plan_ratio_vs_pathfinding_max_map.as_deref().unwrap_or("-")
     );
     outln!(
         "replanning, whole runs summed: freespace time {:.4} expansions {:.4}; known map time {:.4} expansions {:.4} (D* Lite / repeated A*)",
@@ -188,8 +255,8 @@ fn print_summary(r: &PlannerReport) -> anyhow::Result<()> {
         r.replan_expansion_ratio_vs_repeated_astar_known_map
     );
     outln!(
-        "D* Lite: {:.1} ns per expansion (first plans, compute only), {:.2} bytes per cell on the largest map (peak of all allocations, cost map included)",
-        r.ns_per_expansion, r.bytes_per_cell
+        "D* Lite: {:.1} ns per expansion in first plans, {:.1} in replanning (compute only), {:.2} bytes per cell on the largest map (peak of all allocations, cost map included)",
+        r.ns_per_expansion, r.ns_per_expansion_replanning, r.bytes_per_cell
     );
     if let Some(ms) = r.berlin_0_1024_longest_ms {
         outln!("longest scenario of Berlin_0_1024: {ms:.1} ms");
