@@ -32,6 +32,32 @@ pub(crate) fn neighbour_coords(col: u32, row: u32, k: usize) -> (u32, u32) {
     (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr))
 }
 
+/// The allowed moves given which of the eight neighbours (bit `k`: the neighbour by move `k`) are
+/// on the map and not lethal: a straight move needs its neighbour, a diagonal one also the two
+/// straight neighbours beside it (the corner rule).
+const CORNER_RULE: [u8; 256] = corner_rule();
+
+const fn corner_rule() -> [u8; 256] {
+    let mut t = [0u8; 256];
+    let mut f = 0;
+    while f < 256 {
+        let mut m = (f & 0x0f) as u8;
+        // Diagonals 4..8 are (E, S), (W, S), (W, N), (E, N): straight bits 0 E, 1 S, 2 W, 3 N.
+        let sides = [(0, 1), (2, 1), (2, 3), (0, 3)];
+        let mut d = 0;
+        while d < 4 {
+            let need = (1 << (4 + d)) | (1 << sides[d].0) | (1 << sides[d].1);
+            if f & need == need {
+                m |= 1 << (4 + d);
+            }
+            d += 1;
+        }
+        t[f] = m;
+        f += 1;
+    }
+    t
+}
+
 /// The mask of cell `i` at `(col, row)`, computed from the levels.
 #[inline]
 pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
@@ -39,16 +65,29 @@ pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
     if lv[i] == LETHAL {
         return 0;
     }
-    let w = costs.width();
-    let e = col + 1 < w && lv[i + 1] != LETHAL;
-    let s = row + 1 < costs.height() && lv[i + w] != LETHAL;
-    let wst = col > 0 && lv[i - 1] != LETHAL;
-    let n = row > 0 && lv[i - w] != LETHAL;
-    let se = e && s && lv[i + w + 1] != LETHAL;
-    let sw = wst && s && lv[i + w - 1] != LETHAL;
-    let nw = wst && n && lv[i - w - 1] != LETHAL;
-    let ne = e && n && lv[i - w + 1] != LETHAL;
-    [e, s, wst, n, se, sw, nw, ne].iter().enumerate().fold(0, |m, (k, &b)| m | (u8::from(b) << k))
+    let (w, h) = (costs.width(), costs.height());
+    let free = |j: usize| u8::from(lv[j] != LETHAL);
+    if col > 0 && row > 0 && col + 1 < w && row + 1 < h {
+        // Inside the border: all eight neighbours exist.
+        let f = free(i + 1)
+            | free(i + w) << 1
+            | free(i - 1) << 2
+            | free(i - w) << 3
+            | free(i + w + 1) << 4
+            | free(i + w - 1) << 5
+            | free(i - w - 1) << 6
+            | free(i - w + 1) << 7;
+        return CORNER_RULE[f as usize];
+    }
+    let on = |dc: i32, dr: i32| {
+        let (c, r) = (col as i64 + i64::from(dc), row as i64 + i64::from(dr));
+        c >= 0 && r >= 0 && (c as usize) < w && (r as usize) < h
+    };
+    let f = MOVES.iter().enumerate().fold(0u8, |f, (k, &(dc, dr, _))| {
+        let j = (i as i64 + i64::from(dr) * w as i64 + i64::from(dc)) as usize;
+        f | (u8::from(on(dc, dr) && lv[j] != LETHAL) << k)
+    });
+    CORNER_RULE[f as usize]
 }
 
 /// The lazily computed move bytes of every cell.
