@@ -150,6 +150,27 @@ impl OpenList {
         }
     }
 
+    /// Pins the top entry at the root while its expansion runs: its rank becomes the smallest
+    /// possible, so no insertion or decrease-key can move above it; it must then leave by
+    /// [`OpenList::replace_top`] or [`OpenList::pop_top`].
+    #[inline(always)]
+    pub fn pin_top(&mut self) {
+        if let Some(r) = self.ranks.first_mut() {
+            *r = 0;
+        }
+    }
+
+    /// Replaces the top entry by `e` (a cell not in the list): one sift down from the root
+    /// instead of a removal and an insertion, and no sift at all when `e` is again the smallest,
+    /// as the neighbour a search continues with often is.
+    #[inline(always)]
+    pub fn replace_top(&mut self, e: Entry) {
+        debug_assert_eq!(self.pos[e.cell as usize], 0, "replace_top takes a new cell");
+        let top = self.cells[0];
+        self.pos[top as usize] = 0;
+        self.sift_down(0, e.rank(), e.cell);
+    }
+
     /// Removes the smallest entry (as [`OpenList::remove`] of the top's cell, with fewer
     /// comparisons: the hole left at the root goes down to a leaf along the smaller children,
     /// and the last entry is sifted up from there, usually by no level at all).
@@ -339,6 +360,60 @@ mod tests {
         let exp: Vec<u64> = expected.into_iter().map(ordered).collect();
         assert_eq!(got, exp);
         assert!(h.pos.iter().all(|&p| p == 0));
+    }
+
+    /// Pinning the top, inserting and updating around it, then replacing it, leaves the list
+    /// popping in key order, as a removal followed by the same operations would.
+    #[test]
+    fn a_pinned_top_is_replaced_in_place() {
+        let mut h = OpenList::new(64);
+        let mut keys = [None; 64];
+        let mut state = 777u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..300 {
+            let c = (next() % 64) as u32;
+            let k = (next() % 50) as f64;
+            h.upsert(entry(c, k));
+            keys[c as usize] = Some(k);
+            if next() % 3 == 0 {
+                let Some(top) = h.top() else { continue };
+                h.pin_top();
+                keys[top.cell as usize] = None;
+                // Decrease some keys (never below the pinned top) and insert new cells.
+                for _ in 0..3 {
+                    let c = (next() % 64) as u32;
+                    if c != top.cell {
+                        let k = (next() % 50) as f64;
+                        h.upsert(entry(c, k));
+                        keys[c as usize] = Some(k);
+                    }
+                }
+                assert_eq!(h.top().map(|t| t.cell), Some(top.cell), "the pinned top stays");
+                let fresh = (0..64u32).find(|&c| keys[c as usize].is_none() && c != top.cell);
+                match fresh {
+                    Some(c) if next() % 2 == 0 => {
+                        let k = (next() % 50) as f64;
+                        h.replace_top(entry(c, k));
+                        keys[c as usize] = Some(k);
+                    }
+                    _ => h.pop_top(),
+                }
+                assert_eq!(h.get(top.cell), None);
+            }
+        }
+        let mut expected: Vec<u64> = keys.iter().filter_map(|k| k.map(ordered)).collect();
+        expected.sort_unstable();
+        let mut got = Vec::new();
+        while let Some(top) = h.top() {
+            h.pop_top();
+            got.push(top.k);
+        }
+        assert_eq!(got, expected);
     }
 
     #[test]

@@ -67,7 +67,9 @@ impl DStarLite {
     #[inline(always)]
     fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: f64) {
         self.g.set(u, gnew);
-        self.open.pop_top();
+        // u stays pinned at the root until the first new neighbour takes its place.
+        self.open.pin_top();
+        let mut root_free = true;
         let c_in = self.costs.penalty(u as usize);
         let mut mask = self.moves.get(&self.costs, u, cu, ru);
         while mask != 0 {
@@ -88,11 +90,20 @@ impl DStarLite {
                 } else {
                     let (cs, rs) = neighbour_coords(cu, ru, k);
                     let e = self.key_at(s, cs, rs, gs, cand);
-                    if self.open.upsert_at(slot, e) {
+                    if slot == 0 {
                         self.stats.heap_pushes += 1;
+                        if root_free {
+                            self.open.replace_top(e);
+                            root_free = false;
+                            continue;
+                        }
                     }
+                    self.open.upsert_at(slot, e);
                 }
             }
+        }
+        if root_free {
+            self.open.pop_top();
         }
     }
 
