@@ -66,17 +66,18 @@ pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
         return 0;
     }
     let (w, h) = (costs.width(), costs.height());
-    let free = |j: usize| u8::from(lv[j] != LETHAL);
     if col > 0 && row > 0 && col + 1 < w && row + 1 < h {
-        // Inside the border: all eight neighbours exist.
-        let f = free(i + 1)
-            | free(i + w) << 1
-            | free(i - 1) << 2
-            | free(i - w) << 3
-            | free(i + w + 1) << 4
-            | free(i + w - 1) << 5
-            | free(i - w - 1) << 6
-            | free(i - w + 1) << 7;
+        // Inside the border: all eight neighbours exist; three row slices, one bounds check each.
+        let (n, m, s) = (&lv[i - w - 1..i - w + 2], &lv[i - 1..i + 2], &lv[i + w - 1..i + w + 2]);
+        let free = |l: u8| u8::from(l != LETHAL);
+        let f = free(m[2])
+            | free(s[1]) << 1
+            | free(m[0]) << 2
+            | free(n[1]) << 3
+            | free(s[2]) << 4
+            | free(s[0]) << 5
+            | free(n[0]) << 6
+            | free(n[2]) << 7;
         return CORNER_RULE[f as usize];
     }
     let on = |dc: i32, dr: i32| {

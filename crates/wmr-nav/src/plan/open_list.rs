@@ -20,11 +20,8 @@
 #[inline(always)]
 pub(crate) fn ordered(x: f64) -> u64 {
     let b = x.to_bits();
-    if b >> 63 == 1 {
-        !b
-    } else {
-        b | 1 << 63
-    }
+    // All ones for a negative value (inverting it), the sign bit alone otherwise (setting it).
+    b ^ ((((b as i64) >> 63) as u64) | 1 << 63)
 }
 
 /// One open-list entry: the key and the vertex's rhs value.
