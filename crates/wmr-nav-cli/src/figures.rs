@@ -8,6 +8,7 @@ use wmr_nav::cost::CostLayer;
 use wmr_nav::map::{Cell, Occupancy, OccupancyGrid};
 use wmr_nav::mission::{Mission, MissionResult, Shape};
 use wmr_nav::sim::Log;
+use wmr_nav_bench::planner::ScalingRow;
 use wmr_nav_report::{
     palette, CellShade, Colormap, Figure, LineStyle, MapPath, MapPlot, MapRaster, Marker,
     MarkerShape, Obstacle, Panel, PointMark, ScalarField, Series, StackedTimePlot, XyPlot,
@@ -262,22 +263,24 @@ pub fn mission_outputs(
 
 /// The planner's scaling run (`wmr-nav bench planner --scaling --figure DIR`): time per first plan
 /// against map cells, both on log10 scales, for D* Lite, our A* and `pathfinding`'s A*.
-pub fn scaling_figure(rows: &[wmr_nav_bench::planner::ScalingRow]) -> XyPlot {
+pub fn scaling_figure(rows: &[ScalingRow]) -> XyPlot {
     let mut p = XyPlot::new("First plan: time against map size");
     p.x_label = "log10 map cells".into();
     p.y_label = "log10 time per first plan [ms]".into();
     p.equal_aspect = false;
     p.size = Some(wmr_nav_report::Size::new(820, 560));
-    let planners: [(&str, fn(&wmr_nav_bench::planner::ScalingRow) -> f64, _, _); 3] = [
-        ("D* Lite (new + compute)", |r| r.dstar_ms, palette::BLUE, MarkerShape::Circle),
-        ("our A*", |r| r.astar_ms, palette::GREEN, MarkerShape::Triangle),
-        ("pathfinding A*", |r| r.pathfinding_ms, palette::VERMILION, MarkerShape::Square),
+    let times =
+        |f: fn(&ScalingRow) -> f64| rows.iter().map(|r| (r.cells, f(r))).collect::<Vec<_>>();
+    let planners = [
+        ("D* Lite (new + compute)", times(|r| r.dstar_ms), palette::BLUE, MarkerShape::Circle),
+        ("our A*", times(|r| r.astar_ms), palette::GREEN, MarkerShape::Triangle),
+        ("pathfinding A*", times(|r| r.pathfinding_ms), palette::VERMILION, MarkerShape::Square),
     ];
     for (label, time, color, shape) in planners {
-        let pts: Vec<[f64; 2]> = rows
+        let pts: Vec<[f64; 2]> = time
             .iter()
-            .filter(|r| time(r) > 0.0)
-            .map(|r| [(r.cells as f64).log10(), time(r).log10()])
+            .filter(|(_, ms)| *ms > 0.0)
+            .map(|&(cells, ms)| [(cells as f64).log10(), ms.log10()])
             .collect();
         for &pt in &pts {
             p = p.with_point(PointMark::new("", pt, Marker::new(shape, color).size(4)));

@@ -71,3 +71,28 @@ fn a_bad_peer_spec_is_bad_input() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("bad --peer-run spec"));
 }
+
+#[test]
+fn the_scaling_run_on_the_floor_writes_its_rows_and_figure() {
+    let data = tempfile::tempdir().unwrap();
+    std::fs::create_dir(data.path().join("movingai")).unwrap();
+    let fig = data.path().join("fig");
+    let fig_arg = fig.display().to_string();
+    let out = wmr_nav(
+        &["bench", "planner", "--scaling", "--quick", "--figure", &fig_arg, "--json"],
+        Some(data.path()),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 1);
+    assert_eq!(rows[0]["map"], "floor-band");
+    assert_eq!(rows[0]["cost_disagreements"], 0);
+    assert!(rows[0]["bytes_per_cell"].as_f64().is_some_and(|b| b > 2.0));
+    for ext in ["svg", "png"] {
+        assert!(fig.join(format!("planner-scaling.{ext}")).is_file(), "{ext}");
+    }
+    // A figure needs the scaling run.
+    let out = wmr_nav(&["bench", "planner", "--figure", &fig_arg], Some(data.path()));
+    assert_eq!(out.status.code(), Some(2));
+}

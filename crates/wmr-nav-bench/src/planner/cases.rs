@@ -90,13 +90,12 @@ pub(crate) fn building_case(
     Ok(MapCase { name: name.to_string(), path: PathBuf::from(spec), costs, scens })
 }
 
+/// A cell as (column, row).
+pub(crate) type Coords = (usize, usize);
+
 /// Up to `n` seeded random pairs of free cells joined by a path: `(start, goal, cost)`, the cost
 /// from our A* (at most `50 n` pairs are tried).
-pub(crate) fn seeded_pairs(
-    costs: &CostMap,
-    n: usize,
-    seed: u64,
-) -> Vec<((usize, usize), (usize, usize), f64)> {
+pub(crate) fn seeded_pairs(costs: &CostMap, n: usize, seed: u64) -> Vec<(Coords, Coords, f64)> {
     let free: Vec<usize> = (0..costs.len()).filter(|&i| !costs.is_blocked(i)).collect();
     let mut rng = Rng::new(seed);
     let mut out = Vec::new();

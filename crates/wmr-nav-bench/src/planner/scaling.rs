@@ -6,7 +6,7 @@
 //! (on a refined map: the pairs of its coarse map, moved to the refined cells), and all three
 //! costs must agree.
 
-use super::cases::{self, fxhash, MapCase};
+use super::cases::{self, fxhash, Coords, MapCase};
 use super::first_plan::first_plan;
 use super::refine::{refine, refined_cell};
 use super::{Options, Progress};
@@ -124,7 +124,7 @@ fn with_pair(mut case: MapCase, s: usize, g: usize) -> MapCase {
 }
 
 /// Scenarios for pairs of cells, their optima from our A* (pairs without a path are dropped).
-fn pairs_to_scens(case: &MapCase, pairs: &[((usize, usize), (usize, usize))]) -> Vec<Scenario> {
+fn pairs_to_scens(case: &MapCase, pairs: &[(Coords, Coords)]) -> Vec<Scenario> {
     let m = &case.costs;
     pairs
         .iter()
