@@ -123,6 +123,9 @@ pub struct DStarLite {
     km: f64,
     found: bool,
     pending: bool,
+    /// Whether some open-list key may be out of date (computed before the last change of the
+    /// start and `km`); until then a popped key is always fresh and is not recomputed.
+    stale_keys: bool,
     stats: PlanStats,
 }
 
@@ -157,6 +160,7 @@ impl DStarLite {
             km: 0.0,
             found: false,
             pending: true,
+            stale_keys: false,
             stats: PlanStats::default(),
         };
         p.init(start as u32, goal as u32);
@@ -187,6 +191,7 @@ impl DStarLite {
         self.km = 0.0;
         self.found = false;
         self.pending = true;
+        self.stale_keys = false;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let e = self.key(goal, f64::INFINITY, 0.0);
         self.open.upsert(e);

@@ -39,10 +39,14 @@ impl DStarLite {
             let u = top.cell;
             let (cu, ru) = self.div.coords(u);
             let gu = self.g.get(u);
-            let fresh = self.key_at(u, cu, ru, gu, top.rhs);
-            if top.before(&fresh) {
-                self.open.upsert(fresh);
-                continue;
+            // A key computed with the current start and km equals the fresh one exactly (g only
+            // changes when a vertex is expanded), so it is recomputed only after a move.
+            if self.stale_keys {
+                let fresh = self.key_at(u, cu, ru, gu, top.rhs);
+                if top.before(&fresh) {
+                    self.open.upsert(fresh);
+                    continue;
+                }
             }
             self.stats.expansions += 1;
             if gu > top.rhs {
@@ -191,9 +195,11 @@ impl DStarLite {
         if self.last != self.start {
             self.km += self.costs.octile(self.last as usize, self.start as usize);
             self.last = self.start;
+            self.stale_keys = true;
         }
         if self.km > super::KM_REKEY {
             self.km = 0.0;
+            self.stale_keys = false;
             let g = &self.g;
             let (div, sc, sr) = (self.div, self.start_col, self.start_row);
             self.open.rekey(|e| {
