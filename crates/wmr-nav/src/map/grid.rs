@@ -145,6 +145,41 @@ impl OccupancyGrid {
             self.origin[1] + ((self.height - 1 - c.row as usize) as f64 + 0.5) * self.resolution,
         ]
     }
+    /// The cell not shown free (occupied or unknown) whose square lies nearest the world point
+    /// `p`, with that distance (m), if one lies within `search` m; the first of equals in
+    /// row-then-column order from the bottom. Cells off the map do not count; a non-finite point
+    /// has none.
+    pub fn nearest_blocked(&self, p: [f64; 2], search: f64) -> Option<(f64, Cell)> {
+        let res = self.resolution;
+        let fx = (p[0] - self.origin[0]) / res;
+        let fy = (p[1] - self.origin[1]) / res;
+        if !fx.is_finite() || !fy.is_finite() {
+            return None;
+        }
+        let reach = (search / res).ceil() as i64 + 1;
+        let (cx, cy) = (fx.floor() as i64, fy.floor() as i64);
+        let h = self.height as i64;
+        let mut best: Option<(f64, Cell)> = None;
+        for uy in cy - reach..=cy + reach {
+            for ux in cx - reach..=cx + reach {
+                let row = h - 1 - uy;
+                if !self.contains(ux, row) {
+                    continue;
+                }
+                let cell = Cell::new(ux as u32, row as u32);
+                if self.get(cell) == Occupancy::Free {
+                    continue;
+                }
+                let dx = (ux as f64 - fx).max(fx - (ux as f64 + 1.0)).max(0.0);
+                let dy = (uy as f64 - fy).max(fy - (uy as f64 + 1.0)).max(0.0);
+                let d = (dx * dx + dy * dy).sqrt() * res;
+                if d <= search && best.is_none_or(|(b, _)| d < b) {
+                    best = Some((d, cell));
+                }
+            }
+        }
+        best
+    }
     /// The cell containing a world point, or `None` off the map (or for a non-finite point).
     pub fn world_to_cell(&self, p: [f64; 2]) -> Option<Cell> {
         let fx = (p[0] - self.origin[0]) / self.resolution;

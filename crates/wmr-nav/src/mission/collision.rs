@@ -1,40 +1,14 @@
 //! Collision checks of the robot's disc against a ground-truth occupancy grid.
 
-use crate::map::{Cell, Occupancy, OccupancyGrid};
+use crate::map::OccupancyGrid;
 
 /// Distance (m) from `p` to the nearest occupied (or unknown) cell square within `search` m,
 /// or `f64::INFINITY` if none is that close. Cells off the map do not count.
 pub fn clearance(world: &OccupancyGrid, p: [f64; 2], search: f64) -> f64 {
-    let res = world.resolution();
-    let o = world.origin();
-    let fx = (p[0] - o[0]) / res;
-    let fy = (p[1] - o[1]) / res;
-    if !fx.is_finite() || !fy.is_finite() {
+    if !(p[0].is_finite() && p[1].is_finite()) {
         return 0.0;
     }
-    let reach = (search / res).ceil() as i64 + 1;
-    let (cx, cy) = (fx.floor() as i64, fy.floor() as i64);
-    let h = world.height() as i64;
-    let mut best = f64::INFINITY;
-    for uy in cy - reach..=cy + reach {
-        for ux in cx - reach..=cx + reach {
-            let row = h - 1 - uy;
-            if !world.contains(ux, row) {
-                continue;
-            }
-            if world.get(Cell::new(ux as u32, row as u32)) == Occupancy::Free {
-                continue;
-            }
-            let dx = (ux as f64 - fx).max(fx - (ux as f64 + 1.0)).max(0.0);
-            let dy = (uy as f64 - fy).max(fy - (uy as f64 + 1.0)).max(0.0);
-            best = best.min((dx * dx + dy * dy).sqrt() * res);
-        }
-    }
-    if best <= search {
-        best
-    } else {
-        f64::INFINITY
-    }
+    world.nearest_blocked(p, search).map_or(f64::INFINITY, |(d, _)| d)
 }
 
 /// True if a disc of `radius` m centred at `p` overlaps a non-free cell.
@@ -45,6 +19,7 @@ pub fn disc_collides(world: &OccupancyGrid, p: [f64; 2], radius: f64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::map::{Cell, Occupancy};
     use approx::assert_relative_eq;
 
     #[test]

@@ -171,6 +171,17 @@ pub struct Observation {
 }
 
 impl Observation {
+    /// An observation from the cells seen, in any order and with repeats: sorted, deduplicated,
+    /// and a cell seen both ways kept as occupied.
+    fn sorted(mut occupied: Vec<Cell>, mut free: Vec<Cell>) -> Self {
+        occupied.sort_unstable();
+        occupied.dedup();
+        free.sort_unstable();
+        free.dedup();
+        free.retain(|c| occupied.binary_search(c).is_err());
+        Observation { occupied, free }
+    }
+
     /// The observed cells whose state differs from `belief` (what the planner thinks), with their
     /// observed state: newly seen obstacles (`Occupied`) and freed cells (`Free`), sorted by cell.
     /// Cells off `belief` are skipped.
@@ -283,8 +294,11 @@ impl RangeSensor {
                 // Just past the end: the surface is the entry into the cell the beam hit.
                 let past = range + 1e-6 * grid.resolution();
                 let end = [origin[0] + past * a.cos(), origin[1] + past * a.sin()];
-                let known =
-                    if explained_m > 0.0 { nearest_occupied(grid, end, explained_m) } else { None };
+                let known = if explained_m > 0.0 {
+                    grid.nearest_blocked(end, explained_m).map(|(_, c)| c)
+                } else {
+                    None
+                };
                 if known.is_none() && explained_m > 0.0 && near_edge(grid, end, explained_m) {
                     // The edge of the map bounds what is known: a return there explains itself.
                     continue;
@@ -294,12 +308,7 @@ impl RangeSensor {
                 }
             }
         }
-        occupied.sort_unstable();
-        occupied.dedup();
-        free.sort_unstable();
-        free.dedup();
-        free.retain(|c| occupied.binary_search(c).is_err());
-        Observation { occupied, free }
+        Observation::sorted(occupied, free)
     }
 
     /// Time between scans, s.
@@ -363,12 +372,7 @@ impl RangeSensor {
                 }
             }
         }
-        occupied.sort_unstable();
-        occupied.dedup();
-        free.sort_unstable();
-        free.dedup();
-        free.retain(|c| occupied.binary_search(c).is_err());
-        Observation { occupied, free }
+        Observation::sorted(occupied, free)
     }
 
     /// Same as [`RangeSensor::observed_cells`].
@@ -395,37 +399,6 @@ fn near_edge(grid: &OccupancyGrid, p: [f64; 2], d: f64) -> bool {
     let [w, h] = grid.extent();
     let (x, y) = (p[0] - ox, p[1] - oy);
     x.min(y).min(w - x).min(h - y) <= d
-}
-
-/// The cell of `grid` not shown free (occupied or unknown) that lies nearest `p`, if one lies
-/// within `d` (m).
-fn nearest_occupied(grid: &OccupancyGrid, p: [f64; 2], d: f64) -> Option<Cell> {
-    let res = grid.resolution();
-    let [ox, oy] = grid.origin();
-    let (fx, fy) = ((p[0] - ox) / res, (p[1] - oy) / res);
-    let reach = (d / res).ceil() as i64;
-    let (cx, cy) = (fx.floor() as i64, fy.floor() as i64);
-    let h = grid.height() as i64;
-    let mut best: Option<(f64, Cell)> = None;
-    for u in cy - reach..=cy + reach {
-        for c in cx - reach..=cx + reach {
-            let row = h - 1 - u;
-            if !grid.contains(c, row) {
-                continue;
-            }
-            let cell = Cell::new(c as u32, row as u32);
-            if grid.get(cell) == Occupancy::Free {
-                continue;
-            }
-            let dx = (c as f64 - fx).max(fx - (c as f64 + 1.0)).max(0.0);
-            let dy = (u as f64 - fy).max(fy - (u as f64 + 1.0)).max(0.0);
-            let dist = dx.hypot(dy) * res;
-            if dist <= d && best.is_none_or(|(b, _)| dist < b) {
-                best = Some((dist, cell));
-            }
-        }
-    }
-    best.map(|(_, c)| c)
 }
 
 /// `n` bearings evenly over a field of view `fov` (rad) centred on 0; a full circle has no
