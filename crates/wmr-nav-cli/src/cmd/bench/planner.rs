@@ -10,7 +10,7 @@ use std::process::ExitCode;
 use wmr_nav_bench::planner::{
     self, MapRow, Options, PeerCommand, PlannerReport, Progress, ScalingRow, Setup,
 };
-use wmr_nav_report::{palette, LineStyle, Marker, MarkerShape, PointMark, Series, Size, XyPlot};
+use wmr_nav_report::{palette, Marker, MarkerShape, PointMark, Size, XyPlot};
 
 /// Options of `wmr-nav bench planner`.
 #[derive(Debug, clap::Args)]
@@ -293,10 +293,12 @@ fn scaling_figure(rows: &[ScalingRow]) -> XyPlot {
             .filter(|(_, ms)| *ms > 0.0)
             .map(|&(cells, ms)| [(cells as f64).log10(), ms.log10()])
             .collect();
-        for &pt in &pts {
-            p = p.with_point(PointMark::new("", pt, Marker::new(shape, color).size(4)));
+        // One marker per map, no lines: maps of one size differ in their paths, so joining
+        // them would draw a curve that is not there.
+        for (i, &pt) in pts.iter().enumerate() {
+            let name = if i == 0 { label } else { "" };
+            p = p.with_point(PointMark::new(name, pt, Marker::new(shape, color).size(4)));
         }
-        p = p.with_series(Series::from_points(label, &pts).style(LineStyle::solid(color)));
     }
     p
 }
