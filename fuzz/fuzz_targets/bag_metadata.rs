@@ -1,15 +1,7 @@
-//! rosbag2 `metadata.yaml`: [`parse_metadata`] returns the metadata or a one-line error, and
-//! never panics.
+//! Fuzz target `bag_metadata`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/bag_metadata.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use std::path::Path;
-use wmr_nav_ros::bag::metadata::parse_metadata;
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/bag_metadata.rs");
 
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
-    match parse_metadata(Path::new("bag/metadata.yaml"), text) {
-        Ok(m) => assert!((4..=9).contains(&m.version), "{m:?}"),
-        Err(e) => assert!(!e.to_string().contains('\n'), "{e}"),
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

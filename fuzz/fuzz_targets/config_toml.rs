@@ -1,28 +1,7 @@
-//! TOML configuration files: [`Config::from_toml_str`] and [`Config::validate`] return a config
-//! or a one-line error and never panic; a valid config printed by [`Config::annotated`] (what
-//! `wmr-nav config` prints) reads back as the same config.
+//! Fuzz target `config_toml`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/config_toml.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use wmr_nav::config::Config;
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/config_toml.rs");
 
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
-    let config = match Config::from_toml_str(text) {
-        Ok(c) => c,
-        Err(e) => {
-            assert!(!e.to_string().contains('\n'), "{e}");
-            return;
-        }
-    };
-    if let Err(e) = config.validate() {
-        assert!(!e.to_string().contains('\n'), "{e}");
-        return;
-    }
-    let printed = config.annotated();
-    let back = Config::from_toml_str(&printed)
-        .unwrap_or_else(|e| panic!("the printed config does not read back: {e}\n{printed}"));
-    // Compared as JSON, where NaN fields (which `validate` may leave alone) compare equal.
-    let json = |c: &Config| serde_json::to_value(c).unwrap();
-    assert_eq!(json(&back), json(&config), "{printed}");
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

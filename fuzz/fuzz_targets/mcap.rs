@@ -1,42 +1,7 @@
-//! MCAP storage files of rosbag2 bags: reading the topics `/map`, `/odom` and `/cmd_vel`
-//! returns their messages or a one-line error, each message decodes as its type or gives a
-//! one-line error, and a decoded map becomes a grid or a one-line error; nothing panics.
+//! Fuzz target `mcap`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/mcap.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use std::path::Path;
-use wmr_nav_ros::bag::mcap_storage::read_topic_in;
-use wmr_nav_ros::grid::{from_ros, FREE_THRESH, OCCUPIED_THRESH};
-use wmr_nav_ros::msg::{decode, OccupancyGrid, Odometry, Twist, TwistStamped};
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/mcap.rs");
 
-fn one_line(e: impl std::fmt::Display) {
-    let text = e.to_string();
-    assert!(!text.contains('\n'), "{text}");
-}
-
-fuzz_target!(|data: &[u8]| {
-    for topic in ["/map", "/odom", "/cmd_vel"] {
-        let mut out = Vec::new();
-        if let Err(e) = read_topic_in(Path::new("bag/bag_0.mcap"), data, topic, &mut out) {
-            one_line(e);
-            continue;
-        }
-        for m in &out {
-            match topic {
-                "/map" => match decode::<OccupancyGrid>(&m.data) {
-                    Ok(grid) => {
-                        if let Ok(g) = from_ros(&grid, OCCUPIED_THRESH, FREE_THRESH) {
-                            assert_eq!(g.cells().len(), g.width() * g.height());
-                        }
-                    }
-                    Err(e) => one_line(e),
-                },
-                "/odom" => decode::<Odometry>(&m.data).err().into_iter().for_each(one_line),
-                _ => {
-                    decode::<Twist>(&m.data).err().into_iter().for_each(one_line);
-                    decode::<TwistStamped>(&m.data).err().into_iter().for_each(one_line);
-                }
-            }
-        }
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

@@ -1,13 +1,7 @@
-//! Moving AI `.map` files: [`parse_map`] returns a grid of the declared size or a one-line
-//! error, and never panics.
+//! Fuzz target `movingai_map`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/movingai_map.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use wmr_nav::map::movingai::parse_map;
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/movingai_map.rs");
 
-fuzz_target!(|data: &[u8]| {
-    match parse_map(data, 1.0) {
-        Ok(g) => assert_eq!(g.cells().len(), g.width() * g.height()),
-        Err(e) => assert!(!e.to_string().contains('\n'), "{e}"),
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

@@ -1,20 +1,7 @@
-//! Moving AI `.scen` files: [`parse_scen`] returns scenarios whose start and goal lie inside
-//! their map, or a one-line error, and never panics.
+//! Fuzz target `movingai_scen`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/movingai_scen.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use wmr_nav::map::movingai::parse_scen;
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/movingai_scen.rs");
 
-fuzz_target!(|data: &[u8]| {
-    match parse_scen(data) {
-        Ok(scens) => {
-            for s in scens {
-                assert!(s.start.0 < s.width && s.start.1 < s.height, "{s:?}");
-                assert!(s.goal.0 < s.width && s.goal.1 < s.height, "{s:?}");
-                assert!(s.optimal.is_finite() && s.printed_tolerance() > 0.0, "{s:?}");
-                let _ = s.map_basename();
-            }
-        }
-        Err(e) => assert!(!e.to_string().contains('\n'), "{e}"),
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

@@ -1,21 +1,7 @@
-//! ROS map_server YAML descriptions: [`parse_yaml`] returns a description with a positive
-//! resolution, a finite origin and ordered thresholds, or a one-line error, and never panics.
+//! Fuzz target `ros_yaml`: the check, shared with the corpus replay of `cargo test`, lives in
+//! `crates/wmr-nav-ros/tests/it/fuzz/ros_yaml.rs`.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use std::path::Path;
-use wmr_nav::map::ros::parse_yaml;
-use wmr_nav::map::MapParams;
+include!("../../crates/wmr-nav-ros/tests/it/fuzz/ros_yaml.rs");
 
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
-    match parse_yaml(Path::new("maps/map.yaml"), text, &MapParams::default()) {
-        Ok(m) => {
-            assert!(m.resolution.is_finite() && m.resolution > 0.0, "{m:?}");
-            assert!(m.origin.iter().all(|v| v.is_finite()), "{m:?}");
-            assert!(0.0 <= m.free_thresh && m.free_thresh < m.occupied_thresh, "{m:?}");
-            assert!(m.occupied_thresh <= 1.0, "{m:?}");
-        }
-        Err(e) => assert!(!e.to_string().contains('\n'), "{e}"),
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));

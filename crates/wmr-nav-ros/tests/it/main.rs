@@ -4,5 +4,6 @@
 mod align;
 mod bad_bags;
 mod cdr_props;
+mod fuzz;
 mod recorder;
 mod rosbags;
