@@ -8,7 +8,7 @@
 //!   velocities, posture error, adaptive parameters, and the scan's ranges when one was taken;
 //! - the mission's own events as [`wmr_nav::mission::Event`] serialises them (`planned`,
 //!   `replanned`, `cells_sensed`, `trajectory_rebuilt`, `odometry_corrected`, `collision`,
-//!   `safety_stop`, `finished` with the summary);
+//!   `safety_stop`, `resumed`, `finished` with the summary);
 //! - `obstacle_added`: an obstacle dropped into the world during the run ([`ObstacleAdded`]).
 //!
 //! Grids travel as base64 of one byte per cell, row 0 (the top row) first: occupancy 0 free,

@@ -25,6 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     println!("t = {t:6.1} s  odometry corrected at ({:.1}, {:.1})", at[0], at[1])
                 }
                 Event::SafetyStop { t, reason } => println!("t = {t:6.1} s  stop: {reason}"),
+                Event::Resumed { t, count } => println!("t = {t:6.1} s  set out again ({count})"),
                 Event::Collision { t, at } => println!("t = {t:6.1} s  collision at {at:?}"),
             }
         }

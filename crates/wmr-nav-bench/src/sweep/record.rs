@@ -38,13 +38,32 @@ pub struct RunRecord {
     pub rms_estimate_error_m: f64,
     /// RMS of the odometry's own error |p_est - p| (the drift the robot cannot see), m.
     pub rms_odometry_error_m: f64,
+    /// Why the run ended: a mission's [`wmr_nav::mission::StopReason::name`]
+    /// (`goal_reached`, `collision_imminent`, `bumper`, ...); [`TRACK_END`] for a tracking run.
+    pub stop: String,
 }
+
+/// The `stop` of a tracking run, which always runs its trajectory to the end.
+pub const TRACK_END: &str = "completed";
+
+/// Every `stop` a record may hold.
+const STOPS: [&str; 9] = [
+    TRACK_END,
+    "goal_reached",
+    "no_path",
+    "goal_unreachable",
+    "collision_imminent",
+    "bumper",
+    "tracking_error",
+    "trajectory_ended",
+    "time_limit",
+];
 
 /// The CSV header; the third column is `trajectory` or `map`.
 pub fn header(spec: &SweepSpec) -> String {
     format!(
         "index,plant,{},scenario,controller,seed,success,rms_position_error_m,\
-         max_position_error_m,final_error_m,rms_estimate_error_m,rms_odometry_error_m",
+         max_position_error_m,final_error_m,rms_estimate_error_m,rms_odometry_error_m,stop",
         spec.kind.key()
     )
 }
@@ -53,7 +72,7 @@ impl RunRecord {
     /// The CSV row (no line break), numbers formatted by `num`.
     pub fn csv_row(&self, num: fn(f64) -> String) -> String {
         format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
             self.index,
             self.plant.name(),
             self.target,
@@ -65,7 +84,8 @@ impl RunRecord {
             num(self.max_position_error_m),
             num(self.final_error_m),
             num(self.rms_estimate_error_m),
-            num(self.rms_odometry_error_m)
+            num(self.rms_odometry_error_m),
+            self.stop
         )
     }
 
@@ -107,8 +127,8 @@ pub fn parse_csv(text: &str, spec: &SweepSpec, what: &str) -> Result<Vec<RunReco
     for (n, line) in lines.enumerate() {
         let bad = |why: &str| BenchError::Input(format!("{what} line {}: {why}", n + 2));
         let f: Vec<&str> = line.split(',').collect();
-        if f.len() != 12 {
-            return Err(bad("expected 12 fields"));
+        if f.len() != 13 {
+            return Err(bad("expected 13 fields"));
         }
         let num = |s: &str| s.parse::<f64>().map_err(|_| bad("not a number"));
         let int = |s: &str| s.parse::<u64>().map_err(|_| bad("not an integer"));
@@ -130,6 +150,10 @@ pub fn parse_csv(text: &str, spec: &SweepSpec, what: &str) -> Result<Vec<RunReco
             final_error_m: num(f[9])?,
             rms_estimate_error_m: num(f[10])?,
             rms_odometry_error_m: num(f[11])?,
+            stop: match STOPS.iter().find(|s| **s == f[12]) {
+                Some(s) => s.to_string(),
+                None => return Err(bad("unknown stop reason")),
+            },
         };
         if !runs.get(index).is_some_and(|r| rec.matches(r, spec)) {
             return Err(bad("not the run of this sweep at its index"));

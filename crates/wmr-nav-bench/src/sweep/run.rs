@@ -1,7 +1,7 @@
 //! Running a sweep's runs in parallel (rayon): tracking runs of trajectories, or navigation
 //! missions on maps, each with the run's plant, scenario, controller and seed.
 
-use super::record::RunRecord;
+use super::record::{RunRecord, TRACK_END};
 use super::spec::{RunSpec, Shard, SweepSpec, TargetKind};
 use crate::BenchError;
 use rayon::prelude::*;
@@ -34,7 +34,14 @@ fn plant(base: &PlantParams, spec: &SweepSpec, run: &RunSpec) -> PlantParams {
     PlantParams { model: run.plant, param_spread: spec.param_spread, ..*base }
 }
 
-fn record(spec: &SweepSpec, run: &RunSpec, success: bool, m: &Metrics, fin: f64) -> RunRecord {
+fn record(
+    spec: &SweepSpec,
+    run: &RunSpec,
+    success: bool,
+    m: &Metrics,
+    fin: f64,
+    stop: &str,
+) -> RunRecord {
     RunRecord {
         index: run.index,
         plant: run.plant,
@@ -48,6 +55,7 @@ fn record(spec: &SweepSpec, run: &RunSpec, success: bool, m: &Metrics, fin: f64)
         final_error_m: fin,
         rms_estimate_error_m: m.rms_estimate_error_m,
         rms_odometry_error_m: m.rms_odometry_error_m,
+        stop: stop.to_string(),
     }
 }
 
@@ -79,7 +87,7 @@ impl Runner for TrackRunner {
         let m = Metrics::of(&log);
         let fin = m.final_position_error_m;
         let ok = m.rms_position_error_m.is_finite() && fin <= TRACK_SUCCESS_MAX_M;
-        Ok(record(spec, run, ok, &m, fin))
+        Ok(record(spec, run, ok, &m, fin, TRACK_END))
     }
 }
 
@@ -107,7 +115,7 @@ impl Runner for MissionRunner {
         m.track.plant = plant(&m.track.plant, spec, run);
         let r = wmr_nav::mission::run(&m, |_| {})?;
         let ok = r.reached_goal && r.collisions == 0;
-        Ok(record(spec, run, ok, &r.metrics, r.final_goal_distance_m))
+        Ok(record(spec, run, ok, &r.metrics, r.final_goal_distance_m, r.reason.name()))
     }
 }
 

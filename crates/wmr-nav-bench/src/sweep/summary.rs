@@ -14,6 +14,7 @@ use super::record::RunRecord;
 use super::spec::{SweepSpec, TargetKind};
 use super::stats::{self, BOOTSTRAP_RESAMPLES};
 use serde::Serialize;
+use std::collections::BTreeMap;
 use wmr_nav::control::ControllerKind;
 use wmr_nav::sim::{PlantModel, Scenario};
 
@@ -69,6 +70,8 @@ pub struct Cell {
     pub estimate_rms_median_m: f64,
     /// Median RMS of the odometry's drift |p_est - p|, m.
     pub odometry_rms_median_m: f64,
+    /// Runs per reason they ended ([`RunRecord::stop`]), by name.
+    pub stops: BTreeMap<String, usize>,
 }
 
 /// One pair of controllers on one target x scenario x plant.
@@ -159,6 +162,10 @@ fn cell(
     let est: Vec<f64> = runs.iter().map(|r| r.rms_estimate_error_m).collect();
     let drift: Vec<f64> = runs.iter().map(|r| r.rms_odometry_error_m).collect();
     let ok = runs.iter().filter(|r| r.success).count();
+    let mut stops = BTreeMap::new();
+    for r in runs {
+        *stops.entry(r.stop.clone()).or_insert(0) += 1;
+    }
     Cell {
         controller,
         target: target.clone(),
@@ -171,6 +178,7 @@ fn cell(
         rms_p95_m: stats::p95(&rms),
         estimate_rms_median_m: stats::median(&est),
         odometry_rms_median_m: stats::median(&drift),
+        stops,
     }
 }
 

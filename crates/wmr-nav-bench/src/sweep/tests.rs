@@ -37,6 +37,7 @@ impl Runner for Fake {
             final_error_m: rms / 3.0,
             rms_estimate_error_m: rms / 4.0,
             rms_odometry_error_m: 0.01,
+            stop: if run.seed == 3 { "bumper" } else { "goal_reached" }.to_string(),
         })
     }
 }

@@ -231,6 +231,30 @@ fn print(spec: &SweepSpec, s: &Summary) -> anyhow::Result<()> {
             1e3 * c.odometry_rms_median_m
         );
     }
+    // Why runs that did not end as planned ended (missions at the goal and tracking runs are
+    // left out).
+    let ends = |c: &wmr_nav_bench::sweep::summary::Cell| {
+        let other: Vec<String> = c
+            .stops
+            .iter()
+            .filter(|(k, _)| !matches!(k.as_str(), "goal_reached" | "completed"))
+            .map(|(k, n)| format!("{k} {n}"))
+            .collect();
+        other.join(", ")
+    };
+    if s.cells.iter().any(|c| !ends(c).is_empty()) {
+        outln!("\nRuns that ended otherwise, by reason");
+        for c in s.cells.iter().filter(|c| !ends(c).is_empty()) {
+            outln!(
+                "{:<16} {:<18} {:<12} {:<17} {}",
+                c.plant.name(),
+                c.target.name(),
+                c.scenario.name(),
+                c.controller.name(),
+                ends(c)
+            );
+        }
+    }
     outln!(
         "\nPaired RMS ratios a / b over seeds: median [bootstrap 95 % interval], win rate of a; \
          then the same of the estimate-relative RMS"

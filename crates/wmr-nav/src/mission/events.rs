@@ -68,6 +68,14 @@ pub enum Event {
         /// Why.
         reason: StopReason,
     },
+    /// After a scan stop the robot, at rest, replanned from its estimate and set out again (see
+    /// `[mission] safety_resumes`); a `replanned` event with the new path comes before it.
+    Resumed {
+        /// Mission time, s.
+        t: f64,
+        /// How many times it has set out again so far in this mission.
+        count: u32,
+    },
     /// The mission ended; always the last event.
     Finished {
         /// Mission time, s.
@@ -90,6 +98,7 @@ impl Event {
             Event::OdometryCorrected { .. } => "odometry_corrected",
             Event::Collision { .. } => "collision",
             Event::SafetyStop { .. } => "safety_stop",
+            Event::Resumed { .. } => "resumed",
             Event::Finished { .. } => "finished",
         }
     }
@@ -157,6 +166,22 @@ impl StopReason {
                 "tracking_error"
             }
             StopReason::TimeLimit { .. } => "timeout",
+        }
+    }
+
+    /// The reason itself, finer than [`Self::code`]: `goal_reached`, `no_path`,
+    /// `goal_unreachable`, `collision_imminent`, `bumper`, `tracking_error`, `trajectory_ended`
+    /// or `time_limit`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            StopReason::ReachedGoal => "goal_reached",
+            StopReason::NoPath => "no_path",
+            StopReason::GoalUnreachable { .. } => "goal_unreachable",
+            StopReason::CollisionImminent { .. } => "collision_imminent",
+            StopReason::Bumper { .. } => "bumper",
+            StopReason::TrackingError { .. } => "tracking_error",
+            StopReason::TrajectoryEnded { .. } => "trajectory_ended",
+            StopReason::TimeLimit { .. } => "time_limit",
         }
     }
 }

@@ -100,6 +100,8 @@ pub(super) struct Navigator {
     /// The robot gives up at this mission time, s.
     pub(super) max_time: f64,
     pub(super) replans: u32,
+    /// Times the robot set out again after a scan stop.
+    pub(super) resumes: u32,
     pub(super) paths: Vec<PlannedPath>,
     pub(super) planning_ms: Vec<f64>,
     /// Cells found occupied that the map showed free (centres, in the robot's map), m.
@@ -132,6 +134,7 @@ impl Navigator {
             last_estimate: None,
             max_time: f64::INFINITY,
             replans: 0,
+            resumes: 0,
             paths: Vec::new(),
             planning_ms: vec![first_ms],
             discovered: Vec::new(),
@@ -216,6 +219,7 @@ impl Navigator {
         }
         let reference = self.reference(p);
         self.check_safety(p, &reference, events);
+        self.resume_after_stop(p, events)?;
         if let Some(reason) = self.end_condition(p) {
             return Ok(Decision::End(reason));
         }

@@ -29,13 +29,19 @@ pub struct MissionParams {
     /// Default 0.75.
     pub max_tracking_error_m: f64,
     /// Safety stop when the latest scan shows an obstacle in the area the robot's disc sweeps
-    /// moving ahead along its heading for this look-ahead at its measured speed, s. Default 0.3.
+    /// moving ahead along its heading for this look-ahead at its measured speed and then braking
+    /// at `[robot.limits] a_max` (v t + v^2 / (2 a_max)), s. Default 0.3.
     pub collision_lookahead_s: f64,
     /// After a stop the mission ends once the robot is at rest (speed below this, m/s, and turn
     /// rate below this, rad/s). Default 0.01.
     pub rest_speed: f64,
     /// After a stop the mission ends at the latest this long after it, s. Default 15.
     pub stop_timeout_s: f64,
+    /// After a scan stop (collision imminent), once at rest, the robot draws its latest scan into
+    /// its map, replans from its estimate and sets out again, as a navigation stack's recovery
+    /// does; at most this many times in a mission, after which a scan stop ends it. 0: every
+    /// scan stop ends the mission. A bumper or tracking-error stop always ends it. Default 3.
+    pub safety_resumes: u32,
     /// Clearance kept beyond the robot radius when planning with the band layer (whose cells
     /// closer than radius + margin to an obstacle become lethal), m. It must cover the tracking
     /// error plus the estimate's error plus the cells' half diagonal: with 0.1, TSK grazed a door
@@ -90,6 +96,7 @@ impl Default for MissionParams {
             collision_lookahead_s: 0.3,
             rest_speed: 0.01,
             stop_timeout_s: 15.0,
+            safety_resumes: 3,
             safety_margin_m: 0.15,
             replan_reach_margin_m: 0.05,
             clear_free_cells: true,

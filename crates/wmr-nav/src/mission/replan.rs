@@ -37,7 +37,42 @@ impl Navigator {
         events: &mut Vec<Event>,
     ) -> Result<(), MissionError> {
         let t = p.t;
-        let Some(readings) = &p.scan else { return Ok(()) };
+        let t_up = Instant::now();
+        let Some(changed) = self.register_scan(p, events)? else { return Ok(()) };
+        let exp0 = self.planner.stats().expansions;
+        let ok = self.replan_from(p.estimate)?;
+        let ms = t_up.elapsed().as_secs_f64() * 1e3;
+        self.planning_ms.push(ms);
+        match self.planner.path().filter(|_| ok) {
+            None => {
+                let reason = StopReason::GoalUnreachable { t };
+                self.stopped = Some(Stop { reason, t, hold: p.estimate });
+                events.push(Event::SafetyStop { t, reason });
+            }
+            Some(path) => self.maybe_rebuild(p, path, &changed, ms, exp0, events)?,
+        }
+        Ok(())
+    }
+
+    /// Moves D* Lite's start to the robot's estimated cell and replans; true if a path exists.
+    ///
+    /// # Errors
+    /// A start off the planner's map.
+    pub(super) fn replan_from(&mut self, est: Pose) -> Result<bool, MissionError> {
+        self.planner.move_start(self.robot_cell(est))?;
+        Ok(self.planner.compute())
+    }
+
+    /// Draws the scan of `p` into the robot's map through its estimated pose and passes the
+    /// change to the cost layer and D* Lite; returns the changed cells if the planner's costs
+    /// changed.
+    pub(super) fn register_scan(
+        &mut self,
+        p: &Perception,
+        events: &mut Vec<Event>,
+    ) -> Result<Option<Vec<Cell>>, MissionError> {
+        let t = p.t;
+        let Some(readings) = &p.scan else { return Ok(None) };
         let q = &self.brief.params;
         let base = q.registration_tolerance_m;
         let grown = base + q.odometry_error_per_m * self.since_fix_m;
@@ -81,38 +116,68 @@ impl Navigator {
             }
         }
         if changed.is_empty() {
-            return Ok(());
+            return Ok(None);
         }
         events.push(Event::CellsSensed { t, occupied, freed });
-        let t_up = Instant::now();
         let levels = self.layer.apply_changes(&self.belief, &changed)?;
         if levels.is_empty() {
-            return Ok(());
+            return Ok(None);
         }
         self.planner.update_cells(&levels)?;
-        self.planner.move_start(self.robot_cell(p.estimate))?;
-        let exp0 = self.planner.stats().expansions;
-        let ok = self.planner.compute();
-        let ms = t_up.elapsed().as_secs_f64() * 1e3;
-        self.planning_ms.push(ms);
-        match self.planner.path().filter(|_| ok) {
-            None => {
-                let reason = StopReason::GoalUnreachable { t };
-                self.stopped = Some(Stop { reason, t, hold: p.estimate });
-                events.push(Event::SafetyStop { t, reason });
-            }
-            Some(path) => self.maybe_rebuild(p, path, &changed, ms, exp0, events)?,
-        }
-        Ok(())
+        Ok(Some(changed))
     }
 
-    /// The robot's cell on the map (from its estimate), or the planner's start if that cell is
-    /// off the map or blocked.
+    /// The cell to plan from: the robot's cell on the map (from its estimate) if the planner may
+    /// pass it; if it lies in the lethal band around an obstacle (the robot strayed towards one,
+    /// or sensed one close by), the nearest passable cell within the band's width plus a cell
+    /// whose centre the robot reaches in a straight line without crossing an occupied cell, so
+    /// that the new path leads out of the band from where the robot is, not from where it last
+    /// planned; the planner's current start if there is none.
     fn robot_cell(&self, est: Pose) -> usize {
-        self.belief
-            .world_to_index(est.position())
-            .filter(|&i| !self.layer.costmap().is_blocked(i))
-            .unwrap_or(self.planner.start())
+        let cm = self.layer.costmap();
+        let Some(here) = self.belief.world_to_index(est.position()) else {
+            return self.planner.start();
+        };
+        if !cm.is_blocked(here) {
+            return here;
+        }
+        let res = self.belief.resolution();
+        let reach_m = self.brief.radius_m + self.brief.params.safety_margin_m + res;
+        let reach = (reach_m / res).ceil() as i64;
+        let c = self.belief.cell_at(here);
+        let (col, row) = (i64::from(c.col), i64::from(c.row));
+        let mut best: Option<(f64, usize)> = None;
+        for r in row - reach..=row + reach {
+            for k in col - reach..=col + reach {
+                if !self.belief.contains(k, r) {
+                    continue;
+                }
+                let i = self.belief.index(Cell::new(k as u32, r as u32));
+                let centre = self.belief.index_to_world(i);
+                let d = distance(centre, est.position());
+                let better = best.is_none_or(|(b, _)| d < b);
+                if better
+                    && d <= reach_m
+                    && !cm.is_blocked(i)
+                    && self.line_free(est.position(), centre)
+                {
+                    best = Some((d, i));
+                }
+            }
+        }
+        best.map_or(self.planner.start(), |(_, i)| i)
+    }
+
+    /// True if the segment from `a` to `b` crosses no cell of the robot's map that is occupied
+    /// (checked every quarter cell).
+    fn line_free(&self, a: [f64; 2], b: [f64; 2]) -> bool {
+        let step = 0.25 * self.belief.resolution();
+        let n = (distance(a, b) / step).ceil().max(1.0) as usize;
+        (0..=n).all(|j| {
+            let f = j as f64 / n as f64;
+            let q = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+            self.belief.world_to_cell(q).is_none_or(|c| self.belief.get(c) != Occupancy::Occupied)
+        })
     }
 
     /// Follows the new `path` if it leaves the old route, or if a cell that just became blocked

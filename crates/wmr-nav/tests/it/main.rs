@@ -12,6 +12,7 @@ mod mission_estimate;
 mod mission_live_obstacle;
 mod mission_paper_method;
 mod mission_recorded;
+mod mission_resume;
 mod planner_band;
 mod planner_fixed_point;
 mod planner_props;

@@ -5,7 +5,8 @@
 //! 2. **Shortcut** (line of sight, greedy): from each kept vertex, go to a far later vertex
 //!    (galloping search) whose straight segment keeps the robot's disc clear by `robot_radius_m +
 //!    shortcut_margin_m`. A segment that the raw path itself cannot keep that clear (a narrow
-//!    door in a coarse grid) is accepted if it is no worse than the raw path it replaces.
+//!    door in a coarse grid) is accepted if it is no worse than the raw path it replaces, but
+//!    never one through a blocked cell.
 //! 3. **Corners** are rounded by symmetric clothoid pairs (curvature continuous), tangent to the
 //!    legs at distance `d <= corner_tangent_max_m` (and at most half of an inner leg). The
 //!    largest `d` whose curve keeps `robot_radius_m` (or the raw legs' clearance, if smaller) is
@@ -43,6 +44,11 @@ const REST_SPEED: f64 = 1e-3;
 const LEAD_LENGTHS: [f64; 9] = [0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5, 2.5];
 /// Smallest tangent length (m) of a rounded corner.
 const MIN_TANGENT: f64 = 1e-3;
+/// Smallest clearance (m) any check point of a shortcut, lead or rounded corner must keep: a
+/// curve or segment is never accepted through a blocked cell, even where the raw path it
+/// replaces starts in one (a robot that strayed into the planner's lethal band, or stopped
+/// close to an obstacle it sensed, has no clearance where it stands).
+const MIN_CLEARANCE: f64 = 1e-6;
 
 /// Everything the stages share.
 struct Ctx<'a> {
@@ -163,7 +169,7 @@ fn plan_moving(ctx: &Ctx, start: &StartState, path: &[[f64; 2]]) -> Vec<Phase> {
     }
     let ep = [e[0], e[1]];
     let (sn, cs) = e[2].sin_cos();
-    let c_e = ctx.clr.at(ep, ctx.c_round).min(ctx.c_round);
+    let c_e = ctx.clr.at(ep, ctx.c_round).min(ctx.c_round).max(MIN_CLEARANCE);
     for d0 in LEAD_LENGTHS {
         let v = [ep[0] + d0 * cs, ep[1] + d0 * sn];
         if !ctx.clr.segment_clear(ep, v, c_e) {
@@ -255,7 +261,7 @@ fn shortcut(ctx: &Ctx, raw: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let seg_min: Vec<f64> = raw.windows(2).map(|w| ctx.clr.segment_min(w[0], w[1], c)).collect();
     let last = raw.len() - 1;
     let visible = |i: usize, j: usize| {
-        let raw_min = seg_min[i..j].iter().fold(c, |m, v| m.min(*v));
+        let raw_min = seg_min[i..j].iter().fold(c, |m, v| m.min(*v)).max(MIN_CLEARANCE);
         ctx.clr.segment_clear(raw[i], raw[j], raw_min)
     };
     let mut out = vec![raw[0]];
@@ -330,7 +336,7 @@ fn corner_clear(ctx: &Ctx, v: [f64; 2], h_in: f64, h_out: f64, delta: f64, d: f6
     let a = [v[0] - d * h_in.cos(), v[1] - d * h_in.sin()];
     let b = [v[0] + d * h_out.cos(), v[1] + d * h_out.sin()];
     let legs = ctx.clr.segment_min(a, v, c).min(ctx.clr.segment_min(v, b, c));
-    let req = legs.min(c);
+    let req = legs.min(c).max(MIN_CLEARANCE);
     let step = ctx.clr.step();
     clothoid_corner(v, h_in, delta, d).iter().all(|p| {
         let n = ((p.len / step).ceil() as usize).max(1);
