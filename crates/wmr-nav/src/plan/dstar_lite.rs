@@ -63,8 +63,9 @@
 //!
 //! The state is kept as structure-of-arrays over `u32` cell indices, each table allocated as
 //! zeroed memory so that building a planner writes nothing and a search touches only the cells it
-//! reaches: `g` (8 bytes, stored XOR the bits of infinity), the index of the cell's record (4
-//! bytes, plus one; 0 for a consistent cell), the byte of allowed moves (1 byte, computed on
+//! reaches: `g` (8 bytes, stored XOR the bits of infinity) and the index of the cell's record (4
+//! bytes, plus one; 0 for a consistent cell) side by side in one 12-byte entry (one cache line and
+//! one bounds check for the neighbour test), the byte of allowed moves (1 byte, computed on
 //! first use; the corner rule, lethal cells and the map's border folded in) and the cost map's
 //! level (1 byte). An inconsistent vertex has a record (its rhs and the key of its newest entry),
 //! kept in a table reused through a free list. An expansion finds the popped cell's coordinates
@@ -75,9 +76,9 @@
 //!
 //! # Memory
 //!
-//! Per cell: `g` (8 bytes), the record index (4 bytes), the move byte (1 byte) and the cost
+//! Per cell: `g` and the record index (12 bytes), the move byte (1 byte) and the cost
 //! level (1 byte) = 14 bytes; rhs values live only in the records (24 bytes each with fixed-point
-//! costs), since a consistent vertex's rhs equals its g, and the open list holds 16 bytes per
+//! costs), since a consistent vertex's rhs equals its g, and the open list holds 12 bytes per
 //! entry.
 //!
 //! # References

@@ -1,50 +1,78 @@
-//! The g values of D* Lite, one value per cell (`u64` fixed point or `f64`, see
-//! [`super::metric`]), stored so that zeroed memory means infinity: each value is kept as its bits
-//! XOR those of infinity. A new planner's table is then a zeroed allocation, which the system
-//! hands out as untouched pages, and only the cells a search reaches are ever written: building
-//! a planner on a large map costs no pass over it.
+//! The per-cell state of D* Lite in one table: each cell's g value (`u64` fixed point or `f64`,
+//! see [`super::metric`]) and the index of its open-list record (plus one; 0 for a consistent
+//! cell), side by side in 12 bytes, so that the neighbour test of an expansion (g, then the record
+//! if the cell is inconsistent) reads one cache line and does one bounds check. g is stored XOR
+//! the bits of infinity, so zeroed memory means "g infinite, no record": a new planner's table
+//! is a zeroed allocation, which the system hands out as untouched pages, and only the cells a
+//! search reaches are ever written; building a planner on a large map costs no pass over it.
 
 use super::metric::Metric;
 use std::marker::PhantomData;
 
-/// g value per cell, infinite until set.
+/// One cell, 12 bytes: the low and high halves of g's bits XOR those of infinity, and the record
+/// index plus one. An array of integers, so that `vec![[0; 3]; n]` is a zeroed allocation (a
+/// struct would be written cell by cell).
+type Cell = [u32; 3];
+
+#[inline(always)]
+fn g_bits(c: &Cell) -> u64 {
+    u64::from(c[0]) | u64::from(c[1]) << 32
+}
+
+/// g value and record slot per cell, infinite and 0 until set.
 #[derive(Debug, Clone)]
 pub(crate) struct GValues<M> {
-    stored: Vec<u64>,
+    stored: Vec<Cell>,
     metric: PhantomData<M>,
 }
 
 impl<M: Metric> GValues<M> {
-    /// `n` values, all infinite.
+    /// `n` cells, all with infinite g and no record.
     pub(crate) fn new(n: usize) -> Self {
-        Self { stored: vec![0; n], metric: PhantomData }
+        Self { stored: vec![[0; 3]; n], metric: PhantomData }
     }
 
-    /// Value of cell `i`.
+    /// g value of cell `i`.
     #[inline(always)]
     pub(crate) fn get(&self, i: u32) -> M {
-        M::from_bits(self.stored[i as usize] ^ M::INF.to_bits())
+        M::from_bits(g_bits(&self.stored[i as usize]) ^ M::INF.to_bits())
     }
 
-    /// Value of cell `i`, `None` off the table.
+    /// g value and record slot of cell `i`.
+    #[inline(always)]
+    pub(crate) fn get_both(&self, i: u32) -> (M, u32) {
+        let c = &self.stored[i as usize];
+        (M::from_bits(g_bits(c) ^ M::INF.to_bits()), c[2])
+    }
+
+    /// g value of cell `i`, `None` off the table.
     pub(crate) fn try_get(&self, i: usize) -> Option<M> {
-        self.stored.get(i).map(|&b| M::from_bits(b ^ M::INF.to_bits()))
+        self.stored.get(i).map(|c| M::from_bits(g_bits(c) ^ M::INF.to_bits()))
     }
 
-    /// Sets the value of cell `i`.
+    /// Sets the g value of cell `i`.
     #[inline(always)]
     pub(crate) fn set(&mut self, i: u32, g: M) {
-        self.stored[i as usize] = g.to_bits() ^ M::INF.to_bits();
+        let b = g.to_bits() ^ M::INF.to_bits();
+        let c = &mut self.stored[i as usize];
+        c[0] = b as u32;
+        c[1] = (b >> 32) as u32;
     }
 
-    /// All values back to infinity (a fresh zeroed allocation).
+    /// Sets the record slot of cell `i`.
+    #[inline(always)]
+    pub(crate) fn set_slot(&mut self, i: u32, slot: u32) {
+        self.stored[i as usize][2] = slot;
+    }
+
+    /// All g values back to infinity and all slots to 0 (a fresh zeroed allocation).
     pub(crate) fn reset(&mut self) {
-        self.stored = vec![0; self.stored.len()];
+        self.stored = vec![[0; 3]; self.stored.len()];
     }
 
     /// Bytes held (capacity-based).
     pub(crate) fn heap_bytes(&self) -> usize {
-        self.stored.capacity() * std::mem::size_of::<u64>()
+        self.stored.capacity() * std::mem::size_of::<Cell>()
     }
 }
 
@@ -56,20 +84,23 @@ mod tests {
     #[test]
     fn starts_infinite_and_keeps_values() {
         let mut g = GValues::<f64>::new(4);
-        assert!((0..4).all(|i| g.get(i) == f64::INFINITY));
+        assert!((0..4).all(|i| g.get(i) == f64::INFINITY && g.get_both(i).1 == 0));
         for (i, v) in [(0, 0.0), (1, 1.5), (2, f64::INFINITY), (3, 1e300)] {
             g.set(i, v);
+            g.set_slot(i, 7 * i + 1);
             assert_eq!(g.get(i).to_bits(), v.to_bits());
+            assert_eq!(g.get_both(i).1, 7 * i + 1);
         }
         assert_eq!(g.try_get(1), Some(1.5));
         assert_eq!(g.try_get(4), None);
         g.reset();
-        assert!((0..4).all(|i| g.get(i) == f64::INFINITY));
+        assert!((0..4).all(|i| g.get(i) == f64::INFINITY && g.get_both(i).1 == 0));
         let mut g = GValues::<u64>::new(3);
         assert!((0..3).all(|i| g.get(i) == FIXED_INF));
         for (i, v) in [(0, 0), (1, 12345), (2, FIXED_INF)] {
             g.set(i, v);
-            assert_eq!(g.get(i), v);
+            assert_eq!(g.get_both(i), (v, 0));
         }
+        assert_eq!(std::mem::size_of::<Cell>(), 12);
     }
 }

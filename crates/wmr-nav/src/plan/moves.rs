@@ -55,17 +55,18 @@ const fn corner_rule() -> [u8; 256] {
     t
 }
 
-/// The mask of cell `i` at `(col, row)`, computed from the levels.
-#[inline]
+/// The mask of cell `i` at `(col, row)`, computed from the levels: inline for a cell inside the
+/// border (all eight neighbours exist: three rows of three levels, one bounds check each), out of
+/// line on the border.
+#[inline(always)]
 pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
     let lv = costs.levels();
-    if lv[i] == LETHAL {
-        return 0;
-    }
     let (w, h) = (costs.width(), costs.height());
-    if col > 0 && row > 0 && col + 1 < w && row + 1 < h {
-        // Inside the border: all eight neighbours exist; three row slices, one bounds check each.
+    if col.wrapping_sub(1) < w.wrapping_sub(2) && row.wrapping_sub(1) < h.wrapping_sub(2) {
         let (n, m, s) = (&lv[i - w - 1..i - w + 2], &lv[i - 1..i + 2], &lv[i + w - 1..i + w + 2]);
+        if m[1] == LETHAL {
+            return 0;
+        }
         let free = |l: u8| u8::from(l != LETHAL);
         let f = free(m[2])
             | free(s[1]) << 1
@@ -77,6 +78,18 @@ pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
             | free(n[2]) << 7;
         return CORNER_RULE[f as usize];
     }
+    mask_on_border(costs, i, col, row)
+}
+
+/// [`mask_of`] for a cell on the map's border (or a map less than three cells wide or high).
+#[cold]
+#[inline(never)]
+fn mask_on_border(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
+    let lv = costs.levels();
+    if lv[i] == LETHAL {
+        return 0;
+    }
+    let (w, h) = (costs.width(), costs.height());
     let on = |dc: i32, dr: i32| {
         let (c, r) = (col as i64 + i64::from(dc), row as i64 + i64::from(dr));
         c >= 0 && r >= 0 && (c as usize) < w && (r as usize) < h

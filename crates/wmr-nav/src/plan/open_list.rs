@@ -35,8 +35,9 @@ pub(crate) trait Queue<K>: Clone + Debug {
 }
 
 /// Number of buckets: bucket 0 holds the keys equal to the last minimum, bucket `b >= 1` the keys
-/// whose highest bit differing from it is bit `b - 1`.
-const BUCKETS: usize = 65;
+/// whose highest bit differing from it is bit `b - 1`. Keys are below `2^63` (D* Lite's are twice
+/// a first component below `2^62`, plus one), so 64 buckets suffice and their bit set is a `u64`.
+const BUCKETS: usize = 64;
 
 /// One entry of the radix heap: 12 bytes (packed to 4-byte alignment; fields are only ever
 /// copied, never borrowed).
@@ -59,7 +60,7 @@ struct Item {
 pub(crate) struct RadixQueue {
     last: u64,
     /// Bit `b`: bucket `b` is not empty.
-    filled: u128,
+    filled: u64,
     buckets: Box<[Vec<Item>; BUCKETS]>,
     /// Entries below `last`, put in by a change between computes; re-based at the next peek.
     below: Vec<Item>,
@@ -68,6 +69,7 @@ pub(crate) struct RadixQueue {
 impl RadixQueue {
     #[inline(always)]
     fn bucket(&self, key: u64) -> usize {
+        debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
         (64 - (key ^ self.last).leading_zeros()) as usize
     }
 

@@ -23,9 +23,8 @@ pub(super) struct Record<M: Metric> {
 #[derive(Debug, Clone)]
 pub(crate) struct Core<M: Metric> {
     pub costs: CostMap,
+    /// Per cell: g, and 0 if consistent, else its record's index plus one (the slot).
     pub g: GValues<M>,
-    /// Per cell: 0 if consistent, else its record's index plus one.
-    pub slot: Vec<u32>,
     pub records: Vec<Record<M>>,
     /// Indices of free records.
     pub free: Vec<u32>,
@@ -60,7 +59,6 @@ impl<M: Metric> Core<M> {
         let n = costs.len();
         let mut p = Self {
             g: GValues::new(n),
-            slot: vec![0; n],
             records: Vec::new(),
             free: Vec::new(),
             open: M::Queue::new(),
@@ -87,11 +85,6 @@ impl<M: Metric> Core<M> {
     /// Forgets the search state (see `DStarLite::reset`).
     pub fn reset(&mut self, start: u32, goal: u32) {
         self.g.reset();
-        for r in &self.records {
-            if r.cell != u32::MAX {
-                self.slot[r.cell as usize] = 0;
-            }
-        }
         self.records.clear();
         self.free.clear();
         self.open.clear();
@@ -123,7 +116,6 @@ impl<M: Metric> Core<M> {
     pub fn heap_bytes(&self) -> usize {
         std::mem::size_of::<Self>()
             + self.g.heap_bytes()
-            + self.slot.capacity() * std::mem::size_of::<u32>()
             + self.records.capacity() * std::mem::size_of::<Record<M>>()
             + self.free.capacity() * std::mem::size_of::<u32>()
             + self.open.heap_bytes()

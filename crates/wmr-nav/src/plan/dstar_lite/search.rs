@@ -40,7 +40,7 @@ impl<M: Metric> Core<M> {
                 break;
             }
             self.open.pop();
-            let slot = self.slot[u as usize];
+            let (gu, slot) = self.g.get_both(u);
             if slot == 0 {
                 continue;
             }
@@ -50,7 +50,6 @@ impl<M: Metric> Core<M> {
             }
             self.stats.heap_pops += 1;
             let (cu, ru) = self.div.coords(u);
-            let gu = self.g.get(u);
             // A key computed with the current start and km equals the fresh one exactly (g only
             // changes when a vertex is expanded), so it is recomputed only after a move; an old
             // key is a lower bound of the fresh one.
@@ -100,14 +99,14 @@ impl<M: Metric> Core<M> {
             // never lowered here.
             let s = u.wrapping_add(self.off[k]);
             let cand = M::STEP[k].add(c_in).add(gnew);
-            let gs = self.g.get(s);
+            // g and the slot share a cache line.
+            let (gs, slot_s) = self.g.get_both(s);
             // Without underconsistent vertices every rhs is at most its g: a candidate not below
             // g changes nothing, and the records need not be looked at (the common case of a
             // neighbour already expanded).
             if !self.maybe_under && cand >= gs {
                 continue;
             }
-            let slot_s = self.slot[s as usize];
             let rhs_s = if slot_s == 0 { gs } else { self.records[slot_s as usize - 1].rhs };
             if cand < rhs_s {
                 self.stats.vertex_updates += 1;
@@ -147,9 +146,9 @@ impl<M: Metric> Core<M> {
     /// rhs of `v`: in its record if inconsistent, else equal to g.
     #[inline(always)]
     pub(super) fn rhs(&self, v: u32) -> M {
-        match self.slot[v as usize] {
-            0 => self.g.get(v),
-            s => self.records[s as usize - 1].rhs,
+        match self.g.get_both(v) {
+            (g, 0) => g,
+            (_, s) => self.records[s as usize - 1].rhs,
         }
     }
 
@@ -169,7 +168,7 @@ impl<M: Metric> Core<M> {
                     self.records.len() as u32 - 1
                 }
             };
-            self.slot[v as usize] = i + 1;
+            self.g.set_slot(v, i + 1);
         } else {
             let rec = &mut self.records[slot as usize - 1];
             rec.rhs = rhs;
@@ -188,16 +187,15 @@ impl<M: Metric> Core<M> {
     fn free_record(&mut self, v: u32, slot: u32) {
         self.records[slot as usize - 1].cell = u32::MAX;
         self.free.push(slot - 1);
-        self.slot[v as usize] = 0;
+        self.g.set_slot(v, 0);
     }
 
     /// Sets rhs(v) = r (`v` at `(cv, rv)`): records it or frees its record.
     #[inline(always)]
     pub(super) fn set_rhs(&mut self, v: u32, cv: u32, rv: u32, r: M) {
         self.stats.vertex_updates += 1;
-        let gv = self.g.get(v);
+        let (gv, slot) = self.g.get_both(v);
         self.maybe_under |= gv < r;
-        let slot = self.slot[v as usize];
         if r == gv {
             if slot != 0 {
                 self.free_record(v, slot);
