@@ -76,7 +76,12 @@ impl RadixQueue {
     #[inline(always)]
     fn put(&mut self, key: u64, cell: u32) {
         let b = self.bucket(key);
-        self.buckets[b].push(Item { key, cell });
+        let v = &mut self.buckets[b];
+        if v.len() < v.capacity() {
+            v.push(Item { key, cell });
+        } else {
+            grow_and_push(v, Item { key, cell });
+        }
         self.filled |= 1 << b;
     }
 
@@ -95,6 +100,19 @@ impl RadixQueue {
         all.clear();
         self.below = all;
     }
+}
+
+/// Entries a bucket gets room for at its first use. A search fills a dozen buckets or so, and
+/// growing each from the standard library's first capacity (4) by doubling would cost several
+/// reallocations per bucket, which on short searches is a good part of the time.
+const FIRST_BUCKET_CAPACITY: usize = 64;
+
+/// Doubles a full bucket's capacity (at least [`FIRST_BUCKET_CAPACITY`]) and appends `e`.
+#[cold]
+#[inline(never)]
+fn grow_and_push(v: &mut Vec<Item>, e: Item) {
+    v.reserve_exact(v.capacity().max(FIRST_BUCKET_CAPACITY));
+    v.push(e);
 }
 
 impl Queue<u64> for RadixQueue {

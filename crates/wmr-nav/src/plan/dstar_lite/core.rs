@@ -181,8 +181,13 @@ impl<M: Metric> Core<M> {
             return None;
         }
         let table = M::table(&self.costs);
-        let mut path = vec![self.start as usize];
-        let mut steps: Vec<f64> = Vec::new();
+        // Every move costs at least one cell length: the path has at most g(start) + 1 cells
+        // (room for them at once, not by doubling).
+        let room =
+            (self.g.get(self.start).to_f64() as usize).saturating_add(1).min(self.costs.len());
+        let mut path = Vec::with_capacity(room);
+        path.push(self.start as usize);
+        let mut steps: Vec<f64> = Vec::with_capacity(room);
         let mut cur = self.start;
         while cur != self.goal {
             let (c, r) = self.div.coords(cur);

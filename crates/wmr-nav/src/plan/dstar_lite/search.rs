@@ -164,7 +164,11 @@ impl<M: Metric> Core<M> {
                     i
                 }
                 None => {
-                    self.records.push(rec);
+                    if self.records.len() < self.records.capacity() {
+                        self.records.push(rec);
+                    } else {
+                        grow_and_push(&mut self.records, rec);
+                    }
                     self.records.len() as u32 - 1
                 }
             };
@@ -186,7 +190,11 @@ impl<M: Metric> Core<M> {
     #[inline(always)]
     fn free_record(&mut self, v: u32, slot: u32) {
         self.records[slot as usize - 1].cell = u32::MAX;
-        self.free.push(slot - 1);
+        if self.free.len() < self.free.capacity() {
+            self.free.push(slot - 1);
+        } else {
+            grow_and_push(&mut self.free, slot - 1);
+        }
         self.g.set_slot(v, 0);
     }
 
@@ -259,4 +267,17 @@ impl<M: Metric> Core<M> {
             }
         }
     }
+}
+
+/// Records (and free-record indices) a planner gets room for at once: doubling from the standard
+/// library's first capacity (4) would cost several reallocations on every short search.
+const FIRST_RECORDS: usize = 256;
+
+/// Doubles the capacity of the records or the free list (at least [`FIRST_RECORDS`]) and appends
+/// `rec`.
+#[cold]
+#[inline(never)]
+fn grow_and_push<T>(v: &mut Vec<T>, rec: T) {
+    v.reserve_exact(v.capacity().max(FIRST_RECORDS));
+    v.push(rec);
 }
