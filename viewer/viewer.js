@@ -479,7 +479,7 @@
     var rows = [
       ['outcome', s.reached_goal ? 'goal reached' : 'goal not reached', s.reached_goal ? 'ok' : 'bad'],
       ['stop', s.reason], ['time', fmt(s.time_s, 1) + ' s'], ['distance', fmt(s.distance_m, 2) + ' m'],
-      ['replans', s.replans], ['collisions', s.collisions, s.collisions ? 'bad' : ''],
+      ['replans', s.replans], ['resumed after stops', s.resumes || 0], ['collisions', s.collisions, s.collisions ? 'bad' : ''],
       ['RMS error', fmt(s.rms_position_error_m, 3) + ' m'],
       ['final distance', fmt(s.final_goal_distance_m, 3) + ' m true / ' + fmt(s.final_goal_distance_estimated_m, 3) + ' m est.']
     ];

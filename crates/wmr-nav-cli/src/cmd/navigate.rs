@@ -88,8 +88,12 @@ pub fn run(g: &GlobalArgs, a: Args) -> anyhow::Result<ExitCode> {
     if g.json {
         outln!("{}", serde_json::to_string(&summary)?);
     } else {
+        let resumed = match r.resumes {
+            0 => String::new(),
+            n => format!(" | set out again after {n} scan stop{}", if n == 1 { "" } else { "s" }),
+        };
         outln!(
-            "{}: {} | {:.1} m in {:.1} s | replans {} | collisions {} | RMS tracking error {:.3} m",
+            "{}: {} | {:.1} m in {:.1} s | replans {}{resumed} | collisions {} | RMS tracking error {:.3} m",
             if r.reached_goal { "reached the goal" } else { "did not reach the goal" },
             r.reason,
             r.distance_m,

@@ -34,6 +34,8 @@ pub struct MissionResult {
     pub collisions: u32,
     /// Replans that changed the path (the first plan not counted).
     pub replans: u32,
+    /// Times the robot set out again after a scan stop (`[mission] safety_resumes`).
+    pub resumes: u32,
     /// Distance travelled (ground truth), m.
     pub distance_m: f64,
     /// Mission time, s.
@@ -93,6 +95,8 @@ pub struct MissionSummary {
     pub collisions: u32,
     /// Replans that changed the path.
     pub replans: u32,
+    /// Times the robot set out again after a scan stop.
+    pub resumes: u32,
     /// Distance travelled, m.
     pub distance_m: f64,
     /// Mission time, s.
@@ -124,6 +128,7 @@ impl MissionResult {
             stop: self.reason,
             collisions: self.collisions,
             replans: self.replans,
+            resumes: self.resumes,
             distance_m: self.distance_m,
             time_s: self.time_s,
             final_goal_distance_m: self.final_goal_distance_m,
