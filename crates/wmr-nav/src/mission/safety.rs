@@ -22,10 +22,16 @@ impl Navigator {
         reference: &RefState,
         events: &mut Vec<Event>,
     ) {
-        if self.stopped.is_some() {
+        let t = p.t;
+        if let Some(stop) = &self.stopped {
+            // A touch while braking for a scan stop makes it a bumper stop, which ends the
+            // mission: the robot does not resume from a contact.
+            let scan_stop = matches!(stop.reason, StopReason::CollisionImminent { .. });
+            if scan_stop && p.bumper {
+                self.stop(p, StopReason::Bumper { t }, events);
+            }
             return;
         }
-        let t = p.t;
         if p.bumper {
             return self.stop(p, StopReason::Bumper { t }, events);
         }
