@@ -7,6 +7,7 @@ use super::spec::{RunSpec, SweepSpec};
 use crate::BenchError;
 use serde::Serialize;
 use wmr_nav::control::ControllerKind;
+use wmr_nav::mission::StopReason;
 use wmr_nav::sim::{PlantModel, Scenario};
 
 /// The result of one run.
@@ -45,19 +46,6 @@ pub struct RunRecord {
 
 /// The `stop` of a tracking run, which always runs its trajectory to the end.
 pub const TRACK_END: &str = "completed";
-
-/// Every `stop` a record may hold.
-const STOPS: [&str; 9] = [
-    TRACK_END,
-    "goal_reached",
-    "no_path",
-    "goal_unreachable",
-    "collision_imminent",
-    "bumper",
-    "tracking_error",
-    "trajectory_ended",
-    "time_limit",
-];
 
 /// The CSV header; the third column is `trajectory` or `map`.
 pub fn header(spec: &SweepSpec) -> String {
@@ -150,9 +138,10 @@ pub fn parse_csv(text: &str, spec: &SweepSpec, what: &str) -> Result<Vec<RunReco
             final_error_m: num(f[9])?,
             rms_estimate_error_m: num(f[10])?,
             rms_odometry_error_m: num(f[11])?,
-            stop: match STOPS.iter().find(|s| **s == f[12]) {
-                Some(s) => s.to_string(),
-                None => return Err(bad("unknown stop reason")),
+            stop: if f[12] == TRACK_END || StopReason::NAMES.contains(&f[12]) {
+                f[12].to_string()
+            } else {
+                return Err(bad("unknown stop reason"));
             },
         };
         if !runs.get(index).is_some_and(|r| rec.matches(r, spec)) {

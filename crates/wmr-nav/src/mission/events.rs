@@ -169,9 +169,19 @@ impl StopReason {
         }
     }
 
-    /// The reason itself, finer than [`Self::code`]: `goal_reached`, `no_path`,
-    /// `goal_unreachable`, `collision_imminent`, `bumper`, `tracking_error`, `trajectory_ended`
-    /// or `time_limit`.
+    /// Every reason's name, finer than [`Self::code`]: what [`Self::name`] returns.
+    pub const NAMES: [&'static str; 8] = [
+        "goal_reached",
+        "no_path",
+        "goal_unreachable",
+        "collision_imminent",
+        "bumper",
+        "tracking_error",
+        "trajectory_ended",
+        "time_limit",
+    ];
+
+    /// The reason itself, one of [`Self::NAMES`].
     pub fn name(&self) -> &'static str {
         match self {
             StopReason::ReachedGoal => "goal_reached",

@@ -29,8 +29,8 @@ pub struct MissionParams {
     /// Default 0.75.
     pub max_tracking_error_m: f64,
     /// Safety stop when the latest scan shows an obstacle in the area the robot's disc sweeps
-    /// moving ahead along its heading for this look-ahead at its measured speed and then braking
-    /// at `[robot.limits] a_max` (v t + v^2 / (2 a_max)), s. Default 0.3.
+    /// along the arc of its measured speed and turn rate for this look-ahead and then braking at
+    /// `[robot.limits] a_max` (v t + v^2 / (2 a_max)), s. Default 0.3.
     pub collision_lookahead_s: f64,
     /// After a stop the mission ends once the robot is at rest (speed below this, m/s, and turn
     /// rate below this, rad/s). Default 0.01.

@@ -3,7 +3,7 @@
 //! the route changed or a newly sensed obstacle lies close to it.
 
 use super::events::{Event, StopReason};
-use super::navigator::{Brief, Navigator, Stop};
+use super::navigator::{Brief, Navigator};
 use super::perception::Perception;
 use super::result::PlannedPath;
 use super::MissionError;
@@ -44,11 +44,7 @@ impl Navigator {
         let ms = t_up.elapsed().as_secs_f64() * 1e3;
         self.planning_ms.push(ms);
         match self.planner.path().filter(|_| ok) {
-            None => {
-                let reason = StopReason::GoalUnreachable { t };
-                self.stopped = Some(Stop { reason, t, hold: p.estimate });
-                events.push(Event::SafetyStop { t, reason });
-            }
+            None => self.stop(p, StopReason::GoalUnreachable { t }, events),
             Some(path) => self.maybe_rebuild(p, path, &changed, ms, exp0, events)?,
         }
         Ok(())

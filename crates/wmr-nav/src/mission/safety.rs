@@ -80,9 +80,7 @@ impl Navigator {
         let ms = t_up.elapsed().as_secs_f64() * 1e3;
         self.planning_ms.push(ms);
         let Some(path) = self.planner.path().filter(|_| ok) else {
-            let reason = StopReason::GoalUnreachable { t };
-            self.stopped = Some(Stop { reason, t, hold: p.estimate });
-            events.push(Event::SafetyStop { t, reason });
+            self.stop(p, StopReason::GoalUnreachable { t }, events);
             return Ok(());
         };
         self.resumes += 1;
@@ -116,7 +114,7 @@ impl Navigator {
     }
 
     /// Stops the robot at its estimate.
-    fn stop(&mut self, p: &Perception, reason: StopReason, events: &mut Vec<Event>) {
+    pub(super) fn stop(&mut self, p: &Perception, reason: StopReason, events: &mut Vec<Event>) {
         self.stopped = Some(Stop { reason, t: p.t, hold: p.estimate });
         events.push(Event::SafetyStop { t: p.t, reason });
     }
