@@ -1,5 +1,5 @@
 //! When a mission ends, decided on the robot's estimate: at the goal (the estimate within the
-//! goal tolerance, at rest), when the trajectory has ended and the robot has settled elsewhere,
+//! goal tolerance, at rest, also after a scan stop), when the trajectory has ended and the robot has settled elsewhere,
 //! after a stop once the robot is at rest, or at the time limit.
 
 use super::events::StopReason;
@@ -27,6 +27,11 @@ impl Navigator {
         }
         if let Some(stop) = &self.stopped {
             let at_rest = v.abs() < q.rest_speed && omega.abs() < q.rest_speed;
+            // A scan stop at the goal: what the scan saw lies beyond it.
+            let scan_stop = matches!(stop.reason, StopReason::CollisionImminent { .. });
+            if scan_stop && at_rest && goal_distance_m <= q.goal_tolerance_m {
+                return Some(StopReason::ReachedGoal);
+            }
             if at_rest || now - stop.t > q.stop_timeout_s {
                 return Some(stop.reason);
             }

@@ -61,7 +61,7 @@ pub enum Event {
         /// The robot's position, m.
         at: [f64; 2],
     },
-    /// The robot stops early and holds its estimated pose.
+    /// The robot stops early: it brakes to rest where it is.
     SafetyStop {
         /// Mission time, s.
         t: f64,

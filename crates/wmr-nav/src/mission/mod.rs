@@ -27,6 +27,7 @@
 //! - [`obstacles`], [`collision`], [`setup`]: obstacle shapes; disc-vs-grid checks; an automatic
 //!   start, goal and corridor-closing obstacle for any map.
 
+pub mod braking;
 pub mod builder;
 pub mod collision;
 pub mod end;

@@ -7,6 +7,7 @@
 //! trajectory), [`super::safety`] (bumper, scan and tracking-error stops) and [`super::end`] (when
 //! the mission ends, on the estimate).
 
+use super::braking::Braking;
 use super::events::{Event, StopReason};
 use super::perception::Perception;
 use super::replan::{build_trajectory, cell_centres, Active};
@@ -57,8 +58,6 @@ impl Brief {
 pub(super) struct Stop {
     pub(super) reason: StopReason,
     pub(super) t: f64,
-    /// The estimated pose held from the stop on.
-    pub(super) hold: Pose,
 }
 
 /// What the robot does in a sample.
@@ -91,6 +90,8 @@ pub(super) struct Navigator {
     pub(super) sensor: RangeSensor,
     pub(super) active: Option<Active>,
     pub(super) stopped: Option<Stop>,
+    /// The robot's stopping distance, learnt from its stops.
+    pub(super) braking: Braking,
     pub(super) settle_since: Option<f64>,
     /// The readings of the latest scan.
     pub(super) last_scan: Vec<Reading>,
@@ -102,6 +103,10 @@ pub(super) struct Navigator {
     pub(super) replans: u32,
     /// Times the robot set out again after a scan stop.
     pub(super) resumes: u32,
+    /// Resumes since the robot last made `resume_progress_m` of progress.
+    pub(super) resumes_in_row: u32,
+    /// Distance the estimate has moved since the last resume, m.
+    pub(super) since_resume_m: f64,
     pub(super) paths: Vec<PlannedPath>,
     pub(super) planning_ms: Vec<f64>,
     /// Cells found occupied that the map showed free (centres, in the robot's map), m.
@@ -118,7 +123,11 @@ impl Navigator {
         first_ms: f64,
     ) -> Self {
         let belief = brief.map.clone();
+        let q = &brief.params;
+        let braking =
+            Braking::new(q.braking_decel_mps2, q.collision_lookahead_s, sensor.period_s());
         Self {
+            braking,
             sensed: vec![false; belief.width() * belief.height()],
             free_streak: vec![0; belief.width() * belief.height()],
             belief,
@@ -135,6 +144,8 @@ impl Navigator {
             max_time: f64::INFINITY,
             replans: 0,
             resumes: 0,
+            resumes_in_row: 0,
+            since_resume_m: 0.0,
             paths: Vec::new(),
             planning_ms: vec![first_ms],
             discovered: Vec::new(),
@@ -210,6 +221,9 @@ impl Navigator {
         } else if let Some(last) = self.last_estimate {
             self.since_fix_m += distance(last.position(), p.estimate.position());
         }
+        if let Some(last) = self.last_estimate {
+            self.since_resume_m += distance(last.position(), p.estimate.position());
+        }
         self.last_estimate = Some(p.estimate);
         if let Some(scan) = &p.scan {
             self.last_scan.clone_from(scan);
@@ -227,12 +241,14 @@ impl Navigator {
         Ok(Decision::Track { reference: self.reference(p), restarted })
     }
 
-    /// The reference at `p.t`: the active trajectory, or a hold at the estimate once stopped.
+    /// The reference at `p.t`: the active trajectory, or, once stopped, the estimate itself at
+    /// rest, so that the kinematic command is zero and the robot brakes where it is (it does not
+    /// drive back to where it decided to stop).
     fn reference(&self, p: &Perception) -> RefState {
         match (&self.stopped, &self.active) {
             (None, Some(a)) => a.traj.sample(p.t - a.t0),
-            (stop, _) => {
-                let h = stop.as_ref().map_or(p.estimate, |s| s.hold);
+            _ => {
+                let h = p.estimate;
                 RefState { t: p.t, x: h.x, y: h.y, theta: h.theta, ..Default::default() }
             }
         }

@@ -29,9 +29,18 @@ pub struct MissionParams {
     /// Default 0.75.
     pub max_tracking_error_m: f64,
     /// Safety stop when the latest scan shows an obstacle in the area the robot's disc sweeps
-    /// along the arc of its measured speed and turn rate for this look-ahead and then braking at
-    /// `[robot.limits] a_max` (v t + v^2 / (2 a_max)), s. Default 0.3.
+    /// along the arc of its measured speed and turn rate before it can stop: for this reaction
+    /// time plus one scan period, then braking at `braking_decel_mps2` (v (t + t_scan) + v^2 /
+    /// (2 a)), s. Default 0.3.
     pub collision_lookahead_s: f64,
+    /// The deceleration the scan stop assumes the robot brakes at, m/s^2, until its own stops
+    /// show a slower one (it then uses what it measured, down to a quarter of this). Default
+    /// 0.2, below the slowest of the loaded robot's stops measured by
+    /// `tests/it/mission_braking.rs` (the `all` plant with its payload on, every controller,
+    /// from 0.3 to 0.6 m/s: 0.235 m/s^2 for tsk from 0.59 m/s, 0.26-0.41 otherwise), as a
+    /// safety field is sized from the machine's measured stopping distance; the 0.3 of
+    /// `[robot.limits] a_max`, at which the reference brakes, was too much for it.
+    pub braking_decel_mps2: f64,
     /// After a stop the mission ends once the robot is at rest (speed below this, m/s, and turn
     /// rate below this, rad/s). Default 0.01.
     pub rest_speed: f64,
@@ -39,9 +48,14 @@ pub struct MissionParams {
     pub stop_timeout_s: f64,
     /// After a scan stop (collision imminent), once at rest, the robot draws its latest scan into
     /// its map, replans from its estimate and sets out again, as a navigation stack's recovery
-    /// does; at most this many times in a mission, after which a scan stop ends it. 0: every
-    /// scan stop ends the mission. A bumper or tracking-error stop always ends it. Default 3.
+    /// does; at most this many times in a row, after which a scan stop ends it (the count starts
+    /// again once the robot has driven `resume_progress_m` since its last resume, as a
+    /// navigation stack's recovery count resets on progress). 0: every scan stop ends the
+    /// mission. A bumper or tracking-error stop always ends it. Default 3.
     pub safety_resumes: u32,
+    /// Distance driven (by the estimate) after a resume that counts as progress and starts the
+    /// count of `safety_resumes` again, m. Default 1.
+    pub resume_progress_m: f64,
     /// Clearance kept beyond the robot radius when planning with the band layer (whose cells
     /// closer than radius + margin to an obstacle become lethal), m. It must cover the tracking
     /// error plus the estimate's error plus the cells' half diagonal: with 0.1, TSK grazed a door
@@ -94,9 +108,11 @@ impl Default for MissionParams {
             settle_time_s: 10.0,
             max_tracking_error_m: 0.75,
             collision_lookahead_s: 0.3,
+            braking_decel_mps2: 0.2,
             rest_speed: 0.01,
             stop_timeout_s: 15.0,
             safety_resumes: 3,
+            resume_progress_m: 1.0,
             safety_margin_m: 0.15,
             replan_reach_margin_m: 0.05,
             clear_free_cells: true,
@@ -124,6 +140,7 @@ impl MissionParams {
         positive("mission.goal_tolerance_m", self.goal_tolerance_m)?;
         positive("mission.max_tracking_error_m", self.max_tracking_error_m)?;
         positive("mission.auto_time_factor", self.auto_time_factor)?;
+        positive("mission.braking_decel_mps2", self.braking_decel_mps2)?;
         for (name, v) in [
             ("mission.goal_speed_mps", self.goal_speed_mps),
             ("mission.max_time_s", self.max_time_s),
@@ -132,6 +149,7 @@ impl MissionParams {
             ("mission.collision_lookahead_s", self.collision_lookahead_s),
             ("mission.rest_speed", self.rest_speed),
             ("mission.stop_timeout_s", self.stop_timeout_s),
+            ("mission.resume_progress_m", self.resume_progress_m),
             ("mission.safety_margin_m", self.safety_margin_m),
             ("mission.replan_reach_margin_m", self.replan_reach_margin_m),
             ("mission.registration_tolerance_m", self.registration_tolerance_m),

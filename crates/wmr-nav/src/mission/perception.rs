@@ -18,6 +18,9 @@ pub struct Perception {
     pub estimate: Pose,
     /// Linear and angular velocity measured by the encoders over the last period, m/s, rad/s.
     pub velocity: [f64; 2],
+    /// The velocity command V_d = [v, w] the robot sent in the previous period, m/s, rad/s
+    /// (what its wheels are being driven to, which its measured speed follows with a lag).
+    pub command: [f64; 2],
     /// The range readings of a scan taken at this sample (robot frame), when one is due.
     pub scan: Option<Vec<Reading>>,
     /// The bumper is pressed (the robot touches an obstacle).

@@ -265,6 +265,14 @@ impl MissionRun {
     }
 }
 
+#[cfg(test)]
+impl MissionRun {
+    /// The robot's side, for tests of its decisions on perceptions they make up.
+    pub(super) fn navigator_mut(&mut self) -> &mut Navigator {
+        &mut self.nav
+    }
+}
+
 /// The cells of the start and goal, which must be on the map and free.
 fn endpoints(
     m: &Mission,

@@ -83,6 +83,7 @@ impl WorldSide {
             t,
             estimate: reading.pose,
             velocity: reading.velocity,
+            command: sim.last_command(),
             scan,
             bumper: self.in_contact,
             fixed: fix.is_some(),

@@ -119,6 +119,8 @@ pub struct Simulator {
     rng: Rng,
     k: u64,
     last_v_c: Option<[f64; 2]>,
+    /// The command V_d sent in the last sample (zero before the first).
+    last_v_d: [f64; 2],
     /// The odometry read for the coming sample ([`Simulator::sense`]), used by the next act.
     reading: Option<OdometryReading>,
 }
@@ -173,6 +175,7 @@ impl Simulator {
             rng: Rng::stream(sim.seed, 0xd15),
             k: 0,
             last_v_c: None,
+            last_v_d: [0.0; 2],
             reading: None,
         })
     }
@@ -253,6 +256,12 @@ impl Simulator {
     /// The odometry's current pose estimate, theta wrapped.
     pub fn estimate(&self) -> Pose {
         self.odometry.pose()
+    }
+
+    /// The velocity command V_d = [v, w] the robot sent in the last sample (m/s, rad/s; zero
+    /// before the first): the robot's own knowledge of what its wheels are being driven to.
+    pub fn last_command(&self) -> [f64; 2] {
+        self.last_v_d
     }
 
     /// Tells the simulator the reference was rebuilt (a replan): the next sample takes dV_c/dt as
@@ -381,6 +390,7 @@ impl Simulator {
     /// Applies a parameter change whose time has come and integrates the plant over the sample
     /// starting at `t` with the command `v_d` and the sample's disturbance noise.
     fn advance(&mut self, t: f64, v_d: [f64; 2], noise: [f64; 2]) {
+        self.last_v_d = v_d;
         if let Some(ch) = self.change {
             if t >= ch.t {
                 self.plant.update(ch.params);

@@ -8,6 +8,7 @@ mod identify_recovery;
 mod maps_floor;
 mod maps_ros_data;
 mod maps_ros_files;
+mod mission_braking;
 mod mission_estimate;
 mod mission_live_obstacle;
 mod mission_paper_method;

@@ -13,18 +13,18 @@ const SOUTH_HALL_Y: (f64, f64) = (3.2, 5.2);
 
 /// Runs the floor mission and, once the robot drives east along the south hallway at speed,
 /// fills the next cell column whose edge lies up to 2 cm beyond the distance the robot's scan stop
-/// watches at its true speed (the look-ahead plus its braking distance at `a_max`), so that one
-/// of the next scans, 0.1 s apart, finds it inside. The look-ahead is 0.5 s here: the default
-/// 0.3 s covers the nominal robot's braking (0.20 m from 0.3 m/s, measured, against 0.24 m
-/// watched) but not also the 3 cm it drives between two scans. True pose and speed are the test's:
-/// it places the world's obstacle, and the robot learns of it only through its scans. Returns
-/// the result, the events and the gap between disc and wall when it was dropped.
+/// watches at its true speed (its stopping-distance model before it has learnt anything: the
+/// look-ahead plus a scan period of travel, then braking at `braking_decel_mps2`), so that one
+/// of the next scans, 0.1 s apart, finds it inside. True pose and speed are the test's: it places
+/// the world's obstacle, and the robot learns of it only through its scans. Returns the result,
+/// the events and the gap between disc and wall when it was dropped.
 fn run_with_wall(resumes: u32) -> (MissionResult, Vec<Event>, f64) {
     let mut config = Config::default();
     config.mission.safety_resumes = resumes;
-    config.mission.collision_lookahead_s = 0.5;
     let radius = config.robot.radius_m;
-    let (lookahead, a_max) = (config.mission.collision_lookahead_s, config.robot.limits.a_max);
+    let q = &config.mission;
+    let reaction = q.collision_lookahead_s + 1.0 / config.sensor.rate_hz;
+    let decel = q.braking_decel_mps2;
     let m = MissionBuilder::new(&config, Site::floor()).build().unwrap();
     let mut run = m.start().unwrap();
     let mut events = Vec::new();
@@ -35,10 +35,10 @@ fn run_with_wall(resumes: u32) -> (MissionResult, Vec<Event>, f64) {
                 let (x, y, heading) = (r.pose.x, r.pose.y, r.pose.theta);
                 let eastward = heading.cos() > 0.99 && r.vel[0] > 0.25;
                 let in_hall = y > SOUTH_HALL_Y.0 && y < SOUTH_HALL_Y.1 && x > 10.0 && x < 18.0;
-                let edge = ((x + radius) / CELL).ceil() * CELL;
-                let g = edge - (x + radius);
                 let v = r.vel[0];
-                let watched = v * lookahead + v * v / (2.0 * a_max);
+                let watched = v * reaction + v * v / (2.0 * decel);
+                let edge = ((x + radius + watched) / CELL).ceil() * CELL;
+                let g = edge - (x + radius);
                 if eastward && in_hall && (watched..watched + 0.02).contains(&g) {
                     let (y0, y1) = (SOUTH_HALL_Y.0 - 0.3, SOUTH_HALL_Y.1 + 0.3);
                     let wall = Shape::Rect { x0: edge + 0.05, y0, x1: edge + 0.35, y1 };
