@@ -85,20 +85,57 @@ impl RadixQueue {
         self.filled |= 1 << b;
     }
 
-    /// Takes `last` down to the smallest key below it and redistributes every entry.
+    /// Takes `last` down to the smallest key below it, `m`. With `D` the highest bit in which `m`
+    /// and `last` differ (1 in `last`, 0 in `m`; they agree above it), every entry of the
+    /// buckets `0..=D` agrees with `last` above bit `D` and has bit `D` set, so its highest bit
+    /// differing from `m` is `D`: those buckets join bucket `D + 1` as a whole, in their order,
+    /// with no key looked at. Bucket `D + 1` was empty (an entry not below `last` differing
+    /// from it first at bit `D` would have bit `D` set where `last` has it set), and the
+    /// entries of the higher buckets differ from `m` where they differed from `last`: they stay.
+    /// The entries below `last` lie between `m` and `last`, so in buckets `0..=D + 1`; they go in
+    /// first, so that the order within every bucket is that of a redistribution of all the
+    /// entries (the entries below first, then buckets `0, 1, ...`).
     #[cold]
     fn rebase(&mut self) {
-        let mut all = std::mem::take(&mut self.below);
-        self.last = all.iter().map(|e| e.key).min().unwrap_or(self.last);
-        for b in 0..BUCKETS {
-            all.append(&mut self.buckets[b]);
+        let mut below = std::mem::take(&mut self.below);
+        let m = below.iter().map(|e| e.key).min().unwrap_or(self.last);
+        if m >= self.last {
+            // Not reached (the entries below are below `last`); kept for safety.
+            for &e in &below {
+                self.put(e.key, e.cell);
+            }
+        } else {
+            let d = (63 - (m ^ self.last).leading_zeros()) as usize;
+            let mut joined = std::mem::take(&mut self.buckets[d + 1]);
+            debug_assert!(joined.is_empty());
+            for b in 0..=d {
+                if self.buckets[b].is_empty() {
+                    continue;
+                }
+                if joined.is_empty() {
+                    std::mem::swap(&mut joined, &mut self.buckets[b]);
+                } else {
+                    joined.append(&mut self.buckets[b]);
+                }
+            }
+            // Buckets 0..=D + 1 are empty now.
+            self.filled &= !(u64::MAX >> (62 - d));
+            self.last = m;
+            for &e in &below {
+                self.put(e.key, e.cell);
+            }
+            if !joined.is_empty() {
+                let v = &mut self.buckets[d + 1];
+                if v.is_empty() {
+                    std::mem::swap(v, &mut joined);
+                } else {
+                    v.append(&mut joined);
+                }
+                self.filled |= 1 << (d + 1);
+            }
         }
-        self.filled = 0;
-        for &e in &all {
-            self.put(e.key, e.cell);
-        }
-        all.clear();
-        self.below = all;
+        below.clear();
+        self.below = below;
     }
 }
 
