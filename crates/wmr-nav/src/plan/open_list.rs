@@ -70,7 +70,9 @@ impl RadixQueue {
     #[inline(always)]
     fn bucket(&self, key: u64) -> usize {
         debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
-        (64 - (key ^ self.last).leading_zeros()) as usize
+        // Below 64 since both keys are below `2^63` (the mask only lets the compiler drop the
+        // bounds check of the bucket's index).
+        (64 - (key ^ self.last).leading_zeros()) as usize & (BUCKETS - 1)
     }
 
     #[inline(always)]
@@ -180,7 +182,8 @@ impl Queue<u64> for RadixQueue {
             if self.filled == 0 {
                 return None;
             }
-            let b = self.filled.trailing_zeros() as usize;
+            // `filled` is not 0: below 64 (the mask drops the bounds check).
+            let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
             let mut moving = std::mem::take(&mut self.buckets[b]);
             self.filled &= !(1 << b);
             self.last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
