@@ -55,28 +55,63 @@ const fn corner_rule() -> [u8; 256] {
     t
 }
 
+/// [`CORNER_RULE`] indexed by the neighbours in reading order (bit `j`: the `j`-th of the
+/// north-west, north, north-east, west, east, south-west, south and south-east neighbours),
+/// the order in which [`mask_of`] gathers them.
+const CORNER_RULE_READING: [u8; 256] = corner_rule_reading();
+
+const fn corner_rule_reading() -> [u8; 256] {
+    // Move `k` of [`MOVES`] is the neighbour `READING[k]` in reading order.
+    const READING: [usize; 8] = [4, 6, 3, 1, 7, 5, 0, 2];
+    let mut t = [0u8; 256];
+    let mut r = 0;
+    while r < 256 {
+        let mut f = 0;
+        let mut k = 0;
+        while k < 8 {
+            f |= ((r >> READING[k]) & 1) << k;
+            k += 1;
+        }
+        t[r] = CORNER_RULE[f];
+        r += 1;
+    }
+    t
+}
+
+/// Four levels from index `a` as a little-endian word (byte `j`: the level of cell `a + j`).
+#[inline(always)]
+fn word(lv: &[u8], a: usize) -> u32 {
+    let b: [u8; 4] = lv[a..a + 4].try_into().expect("a slice of four");
+    u32::from_le_bytes(b)
+}
+
 /// The mask of cell `i` at `(col, row)`, computed from the levels: inline for a cell inside the
-/// border (all eight neighbours exist: three rows of three levels, one bounds check each), out of
-/// line on the border.
+/// border (all eight neighbours exist), out of line on the border. Inside, the eight neighbours'
+/// levels are read as three words (one per row) and packed into one `u64` in reading order; a
+/// byte is lethal when it is `0xFF`, so the bytes of its complement that are not zero are the
+/// free neighbours: `((x & 0x7F..) + 0x7F..) | x` has the high bit of every byte that is not
+/// zero (no carry crosses a byte), and a multiplication gathers the eight high bits into one
+/// byte (the product's terms land on distinct bits, so nothing carries into the top byte).
 #[inline(always)]
 pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
+    const _: () = assert!(LETHAL == 0xFF);
     let lv = costs.levels();
     let (w, h) = (costs.width(), costs.height());
     if col.wrapping_sub(1) < w.wrapping_sub(2) && row.wrapping_sub(1) < h.wrapping_sub(2) {
-        let (n, m, s) = (&lv[i - w - 1..i - w + 2], &lv[i - 1..i + 2], &lv[i + w - 1..i + w + 2]);
-        if m[1] == LETHAL {
+        if lv[i] == LETHAL {
             return 0;
         }
-        let free = |l: u8| u8::from(l != LETHAL);
-        let f = free(m[2])
-            | free(s[1]) << 1
-            | free(m[0]) << 2
-            | free(n[1]) << 3
-            | free(s[2]) << 4
-            | free(s[0]) << 5
-            | free(n[0]) << 6
-            | free(n[2]) << 7;
-        return CORNER_RULE[f as usize];
+        // North row from its west cell; middle row from the west neighbour; south row from the
+        // cell before its west one (so that the word never reads past the map's last cell).
+        let n = u64::from(word(lv, i - w - 1)) & 0xFF_FFFF;
+        let m = u64::from(word(lv, i - 1));
+        let s = u64::from(word(lv, i + w - 2)) >> 8;
+        let v = n | (m & 0xFF) << 24 | (m >> 16 & 0xFF) << 32 | s << 40;
+        let x = !v;
+        const LOW7: u64 = 0x7F7F_7F7F_7F7F_7F7F;
+        let free = (((x & LOW7) + LOW7) | x) & !LOW7;
+        let r = ((free >> 7).wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize;
+        return CORNER_RULE_READING[r];
     }
     mask_on_border(costs, i, col, row)
 }
@@ -159,6 +194,36 @@ mod tests {
         *s ^= *s >> 7;
         *s ^= *s << 17;
         *s
+    }
+
+    /// Inside the border, the packed computation of [`mask_of`] against the generic one of
+    /// [`mask_on_border`], for every pattern of lethal cells around a cell and off-lethal levels
+    /// of every kind, on maps whose cell is next to the border (the words' extra bytes).
+    #[test]
+    fn packed_masks_match_the_generic_rule() {
+        for (w, h, c, r) in [(3, 3, 1, 1), (4, 3, 2, 1), (3, 4, 1, 2), (5, 5, 2, 2), (4, 4, 2, 2)] {
+            for pattern in 0u32..512 {
+                let mut m = CostMap::from_blocked(w, h, &vec![false; w * h]);
+                let mut k = 0;
+                for rr in r - 1..=r + 1 {
+                    for cc in c - 1..=c + 1 {
+                        let lvl = if pattern >> k & 1 == 1 {
+                            LETHAL
+                        } else {
+                            [0, 1, 127, 128, 254][k % 5]
+                        };
+                        m.set_level(rr * w + cc, lvl);
+                        k += 1;
+                    }
+                }
+                let i = r * w + c;
+                assert_eq!(
+                    mask_of(&m, i, c, r),
+                    mask_on_border(&m, i, c, r),
+                    "{w}x{h} {pattern:09b}"
+                );
+            }
+        }
     }
 
     /// The masks, offsets and neighbour coordinates give exactly the moves of
