@@ -266,7 +266,7 @@ mod tests {
 
     /// Against a sorted list: monotone phases (every push at least the last key taken out),
     /// with pushes below it between phases (a re-base), pop in key order; equal keys last in,
-    /// first out.
+    /// first out; looks at the top without a pop between the operations.
     #[test]
     fn the_radix_heap_pops_in_key_order() {
         let mut q = RadixQueue::new();
@@ -303,6 +303,11 @@ mod tests {
                         .max_by_key(|&i| model[i].2)
                         .unwrap();
                     assert_eq!(model[i].1, c);
+                    // Sometimes only a look (a search that stops there), then pushes or another
+                    // look before the pop.
+                    if xorshift(&mut s).is_multiple_of(4) {
+                        continue;
+                    }
                     model.swap_remove(i);
                     q.pop();
                     last = k;
