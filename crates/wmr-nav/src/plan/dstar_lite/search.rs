@@ -35,8 +35,10 @@ impl<M: Metric> Core<M> {
         }
         let start = self.start;
         while let Some((key, u)) = self.open.peek() {
+            // The key test first: it fails on almost every pop (in a first plan g(start) is
+            // infinite until the start is expanded), and then rhs(start) is not looked up.
             let gs = self.g.get(start);
-            if gs == self.rhs(start) && key >= M::start_key(gs, self.km) {
+            if key >= M::start_key(gs, self.km) && gs == self.rhs(start) {
                 break;
             }
             self.open.pop();
