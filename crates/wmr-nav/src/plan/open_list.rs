@@ -70,7 +70,9 @@ impl RadixQueue {
     #[inline(always)]
     fn bucket(&self, key: u64) -> usize {
         debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
-        (64 - (key ^ self.last).leading_zeros()) as usize
+        // Below 64 since both keys are below `2^63` (the mask only lets the compiler drop the
+        // bounds check of the bucket's index).
+        (64 - (key ^ self.last).leading_zeros()) as usize & (BUCKETS - 1)
     }
 
     #[inline(always)]
@@ -85,20 +87,57 @@ impl RadixQueue {
         self.filled |= 1 << b;
     }
 
-    /// Takes `last` down to the smallest key below it and redistributes every entry.
+    /// Takes `last` down to the smallest key below it, `m`. With `D` the highest bit in which `m`
+    /// and `last` differ (1 in `last`, 0 in `m`; they agree above it), every entry of the
+    /// buckets `0..=D` agrees with `last` above bit `D` and has bit `D` set, so its highest bit
+    /// differing from `m` is `D`: those buckets join bucket `D + 1` as a whole, in their order,
+    /// with no key looked at. Bucket `D + 1` was empty (an entry not below `last` differing
+    /// from it first at bit `D` would have bit `D` set where `last` has it set), and the
+    /// entries of the higher buckets differ from `m` where they differed from `last`: they stay.
+    /// The entries below `last` lie between `m` and `last`, so in buckets `0..=D + 1`; they go in
+    /// first, so that the order within every bucket is that of a redistribution of all the
+    /// entries (the entries below first, then buckets `0, 1, ...`).
     #[cold]
     fn rebase(&mut self) {
-        let mut all = std::mem::take(&mut self.below);
-        self.last = all.iter().map(|e| e.key).min().unwrap_or(self.last);
-        for b in 0..BUCKETS {
-            all.append(&mut self.buckets[b]);
+        let mut below = std::mem::take(&mut self.below);
+        let m = below.iter().map(|e| e.key).min().unwrap_or(self.last);
+        if m >= self.last {
+            // Not reached (the entries below are below `last`); kept for safety.
+            for &e in &below {
+                self.put(e.key, e.cell);
+            }
+        } else {
+            let d = (63 - (m ^ self.last).leading_zeros()) as usize;
+            let mut joined = std::mem::take(&mut self.buckets[d + 1]);
+            debug_assert!(joined.is_empty());
+            for b in 0..=d {
+                if self.buckets[b].is_empty() {
+                    continue;
+                }
+                if joined.is_empty() {
+                    std::mem::swap(&mut joined, &mut self.buckets[b]);
+                } else {
+                    joined.append(&mut self.buckets[b]);
+                }
+            }
+            // Buckets 0..=D + 1 are empty now.
+            self.filled &= !(u64::MAX >> (62 - d));
+            self.last = m;
+            for &e in &below {
+                self.put(e.key, e.cell);
+            }
+            if !joined.is_empty() {
+                let v = &mut self.buckets[d + 1];
+                if v.is_empty() {
+                    std::mem::swap(v, &mut joined);
+                } else {
+                    v.append(&mut joined);
+                }
+                self.filled |= 1 << (d + 1);
+            }
         }
-        self.filled = 0;
-        for &e in &all {
-            self.put(e.key, e.cell);
-        }
-        all.clear();
-        self.below = all;
+        below.clear();
+        self.below = below;
     }
 }
 
@@ -143,7 +182,8 @@ impl Queue<u64> for RadixQueue {
             if self.filled == 0 {
                 return None;
             }
-            let b = self.filled.trailing_zeros() as usize;
+            // `filled` is not 0: below 64 (the mask drops the bounds check).
+            let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
             let mut moving = std::mem::take(&mut self.buckets[b]);
             self.filled &= !(1 << b);
             self.last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
@@ -226,7 +266,7 @@ mod tests {
 
     /// Against a sorted list: monotone phases (every push at least the last key taken out),
     /// with pushes below it between phases (a re-base), pop in key order; equal keys last in,
-    /// first out.
+    /// first out; looks at the top without a pop between the operations.
     #[test]
     fn the_radix_heap_pops_in_key_order() {
         let mut q = RadixQueue::new();
@@ -263,6 +303,11 @@ mod tests {
                         .max_by_key(|&i| model[i].2)
                         .unwrap();
                     assert_eq!(model[i].1, c);
+                    // Sometimes only a look (a search that stops there), then pushes or another
+                    // look before the pop.
+                    if xorshift(&mut s).is_multiple_of(4) {
+                        continue;
+                    }
                     model.swap_remove(i);
                     q.pop();
                     last = k;
