@@ -1,4 +1,4 @@
-//! [`Braking`]: the robot's own model of how far it travels once it decides to stop, which sizes
+//! `Braking`: the robot's own model of how far it travels once it decides to stop, which sizes
 //! the area its scan stop watches (as a safety laser's protective field is sized from the
 //! machine's measured stopping distance). The distance is the travel during the reaction time
 //! (the look-ahead plus one scan period, since an obstacle may come into view just after a scan)

@@ -1,7 +1,7 @@
 //! Safety on the robot's side: it stops (braking to rest where it is) when its bumper is pressed,
 //! when its latest scan shows an obstacle in the area its disc sweeps before it can stop (along
 //! the arc of its measured speed and turn rate, forwards or backwards, for the distance of its
-//! [`Braking`](super::braking::Braking) model; backwards also its map, where a forward-looking
+//! braking model (`mission::braking`); backwards also its map, where a forward-looking
 //! scanner is blind), or when its estimate strays too far from the reference. After a scan stop
 //! it sets out again once at rest, on a new plan from its estimate (a bounded number of times:
 //! `[mission] safety_resumes`).

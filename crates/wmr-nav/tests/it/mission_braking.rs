@@ -20,10 +20,11 @@ const SOUTH_HALL_Y: (f64, f64) = (3.2, 5.2);
 /// What one stop test measured.
 #[derive(Debug)]
 struct StopTest {
-    /// True speed when the wall was dropped, m/s.
-    v: f64,
-    /// Gap between the disc and the wall when it was dropped, m.
+    /// Gap between the disc and the wall's cell column when it was dropped, m (the wall's face
+    /// is 5 cm beyond).
     gap: f64,
+    /// True distance from the pose where the wall was dropped to the farthest point reached, m.
+    from_drop: f64,
     /// True distance from the pose of the scan stop to the farthest point before rest, m.
     stop_distance: f64,
     /// True speed at the scan stop, m/s.
@@ -51,7 +52,8 @@ fn stop_test(controller: ControllerKind, speed: f64) -> StopTest {
     let period = 1.0 / config.sensor.rate_hz;
     let m = MissionBuilder::new(&config, Site::floor()).build().unwrap();
     let mut run = m.start().unwrap();
-    let mut dropped: Option<(f64, f64)> = None;
+    let mut dropped: Option<([f64; 2], f64)> = None;
+    let mut from_drop = 0.0_f64;
     let mut scan_stop = None;
     let mut stop_at: Option<[f64; 2]> = None;
     let mut stop_distance = 0.0_f64;
@@ -69,8 +71,11 @@ fn stop_test(controller: ControllerKind, speed: f64) -> StopTest {
                     let (y0, y1) = (SOUTH_HALL_Y.0 - 0.3, SOUTH_HALL_Y.1 + 0.3);
                     let wall = Shape::Rect { x0: edge + 0.05, y0, x1: edge + 0.35, y1 };
                     assert!(run.add_obstacle(wall).unwrap() > 0);
-                    dropped = Some((v, g));
+                    dropped = Some(([x, y], g));
                 }
+            }
+            if let Some((d, _)) = dropped {
+                from_drop = from_drop.max(((x - d[0]).powi(2) + (y - d[1]).powi(2)).sqrt());
             }
             if let Some(s) = stop_at {
                 stop_distance = stop_distance.max(((x - s[0]).powi(2) + (y - s[1]).powi(2)).sqrt());
@@ -85,9 +90,9 @@ fn stop_test(controller: ControllerKind, speed: f64) -> StopTest {
             }
         }
     }
-    let (v, gap) = dropped.expect("the robot drove east along the south hallway");
+    let (_, gap) = dropped.expect("the robot drove east along the south hallway");
     let r = run.into_result().unwrap();
-    StopTest { v, gap, stop_distance, v_stop, scan_stop, collisions: r.collisions }
+    StopTest { gap, from_drop, stop_distance, v_stop, scan_stop, collisions: r.collisions }
 }
 
 #[test]
@@ -103,7 +108,8 @@ fn the_loaded_robot_stops_short_of_a_wall_at_the_edge_of_what_it_watches() {
             let q = &Config::default().mission;
             let model = s.v_stop * q.collision_lookahead_s
                 + s.v_stop * s.v_stop / (2.0 * q.braking_decel_mps2);
-            if s.scan_stop.is_none() || s.collisions > 0 || s.stop_distance > model {
+            let short = s.from_drop < s.gap + 0.05;
+            if s.scan_stop.is_none() || s.collisions > 0 || !short || s.stop_distance > model {
                 failed.push(format!("{c:?} at {speed} m/s: {s:?}"));
             }
         }
