@@ -1,6 +1,6 @@
 //! Safety on the robot's side: it stops (braking to rest where it is) when its bumper is pressed,
 //! when its latest scan shows an obstacle in the area its disc sweeps before it can stop (along
-//! the arc of its measured speed and turn rate, forwards or backwards, for the distance of its
+//! the arcs from its measured to its commanded curvature, forwards or backwards, for the distance of its
 //! braking model (`mission::braking`); backwards also its map, where a forward-looking
 //! scanner is blind), or when its estimate strays too far from the reference. After a scan stop
 //! it sets out again once at rest, on a new plan from its estimate (a bounded number of times:
@@ -44,12 +44,23 @@ impl Navigator {
         // The distance it covers before it can stop, along the arc of its measured motion,
         // forwards or backwards: from its measured speed, or from the speed it last commanded
         // where that is higher (its speed is still rising towards it).
-        let cmd = p.command[0];
+        let [cmd, cmd_omega] = p.command;
         let speed = if cmd * v >= 0.0 { v.abs().max(cmd.abs()) } else { v.abs() };
         let ahead = self.braking.distance(speed);
-        if v != 0.0 && self.obstacle_on_arc(p, omega / v, ahead, v < 0.0) {
-            self.braking.stop_started(p.estimate, speed);
-            return self.stop(p, StopReason::CollisionImminent { t }, events);
+        if v != 0.0 {
+            // Its turn rate lags the command as its speed does: the arcs from the measured
+            // curvature to the commanded one (five of them) bound where it goes.
+            let measured = omega / v;
+            let commanded =
+                if cmd * v > 0.0 && cmd.abs() > 1e-3 { cmd_omega / cmd } else { measured };
+            let hit = (0..5).any(|i| {
+                let kappa = measured + (commanded - measured) * f64::from(i) / 4.0;
+                self.obstacle_on_arc(p, kappa, ahead, v < 0.0)
+            });
+            if hit {
+                self.braking.stop_started(p.estimate, speed);
+                return self.stop(p, StopReason::CollisionImminent { t }, events);
+            }
         }
         let err = distance(reference.pose().position(), p.estimate.position());
         let limit_m = self.brief.params.max_tracking_error_m;
