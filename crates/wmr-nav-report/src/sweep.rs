@@ -86,8 +86,11 @@ struct Group<'a> {
 }
 
 impl Group<'_> {
+    /// The figure's title: the target by its file name (a map's whole path does not fit), its
+    /// scenario and its plant.
     fn title(&self) -> String {
-        format!("{} / {} / {}", self.target, self.scenario, self.plant)
+        let name = std::path::Path::new(self.target).file_name().and_then(|n| n.to_str());
+        format!("{} / {} / {}", name.unwrap_or(self.target), self.scenario, self.plant)
     }
 
     fn stem(&self, what: &str) -> String {
@@ -147,9 +150,10 @@ impl Group<'_> {
             rms = rms.with_group(BoxGroup { label: c.name().into(), values: v });
         }
         rms.save(dir, &self.stem("rms"))?;
-        let mut section = Section::new(self.title())
-            .metrics(table)
-            .figure(&rms, "RMS position error over seeds, per controller")?;
+        let mut section =
+            Section::new(format!("{} / {} / {}", self.target, self.scenario, self.plant))
+                .metrics(table)
+                .figure(&rms, "RMS position error over seeds, per controller")?;
         let pairs: Vec<_> = summary
             .pairs
             .iter()
