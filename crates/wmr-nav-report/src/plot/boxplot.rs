@@ -1,8 +1,8 @@
 //! Box plots: one box per labelled sample, side by side (the Monte Carlo sweep's figures).
 
 use super::axes::{
-    auto_range, build_axes, draw_frame, draw_title, text_size, usable, y_area_for, AxesSpec,
-    TICK_PX,
+    auto_range, build_axes, draw_frame, draw_title, text_size, title_width, usable, y_area_for,
+    AxesSpec, TICK_PX,
 };
 use super::impl_figure;
 use super::render::Render;
@@ -142,7 +142,10 @@ impl Render for BoxPlot {
     fn fig_size(&self) -> Size {
         let widest = self.groups.iter().map(|g| text_size(&g.label, TICK_PX)).fold(0.0, f64::max);
         let per_box = (widest + 24.0).max(90.0);
-        let w = (160.0 + per_box * self.groups.len() as f64).clamp(360.0, 1400.0);
+        // Wide enough for the title at the smallest size it shrinks to.
+        let title =
+            if self.title.is_empty() { 0.0 } else { title_width(&self.title, TICK_PX) + 24.0 };
+        let w = (160.0 + per_box * self.groups.len() as f64).max(title).clamp(360.0, 1400.0);
         Size::new(w.round() as u32, 480)
     }
 
@@ -190,6 +193,20 @@ impl_figure!(BoxPlot);
 mod tests {
     use super::*;
     use crate::plot::Figure;
+
+    /// A single box under a long title (a sweep's ratio figure of two controllers) gets a figure
+    /// wide enough for the title at its smallest size; a short title keeps the narrow figure.
+    #[test]
+    fn the_figure_is_as_wide_as_its_title() {
+        let one = |title: &str| {
+            BoxPlot::new(title, "RMS_a / RMS_b")
+                .with_group(BoxGroup { label: "tsk / kinematic".into(), values: vec![0.8, 0.9] })
+        };
+        let long = "Paired RMS ratios, willow-2010-02-18-0.10.yaml / all / velocity-model";
+        let w = f64::from(one(long).fig_size().width);
+        assert!(w >= title_width(long, TICK_PX) + 24.0, "{w}");
+        assert_eq!(one("short").fig_size().width, 360);
+    }
 
     /// Hand-worked: 1..=9 has quartiles 3 and 7 (positions 2 and 6), median 5, fences -3 and
     /// 13, so no outliers and whiskers at 1 and 9; adding 30 moves the quartiles to positions
