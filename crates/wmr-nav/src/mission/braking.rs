@@ -5,7 +5,7 @@
 //! plus braking at a constant deceleration: `v (t_look + t_scan) + v^2 / (2 a)`.
 //!
 //! `a` starts at `[mission] braking_decel_mps2` and learns from the robot's own stops: after
-//! each scan or bumper stop, once at rest, the robot knows from its odometry how far it went
+//! each scan stop, once at rest, the robot knows from its odometry how far it went
 //! beyond the pose where it decided to stop, and so which deceleration it really achieved
 //! (`v0^2 / (2 (d - v0 t_look))`). A slower one replaces the model's, never below a quarter of
 //! the prior (a bound against a stop spoilt by a collision or a wrong estimate). Everything here

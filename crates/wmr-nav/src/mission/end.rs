@@ -1,11 +1,10 @@
 //! When a mission ends, decided on the robot's estimate: at the goal (the estimate within the
-//! goal tolerance, at rest, also after a scan stop), when the trajectory has ended and the robot has settled elsewhere,
-//! after a stop once the robot is at rest, or at the time limit.
+//! goal tolerance, at rest, also after a scan stop), when the trajectory has ended and the robot
+//! has settled elsewhere, after a stop once the robot is at rest, or at the time limit.
 
 use super::events::StopReason;
 use super::navigator::Navigator;
 use super::perception::Perception;
-use crate::geom::distance;
 use crate::traj::Trajectory;
 
 impl Navigator {
@@ -13,8 +12,8 @@ impl Navigator {
     pub(super) fn end_condition(&mut self, p: &Perception) -> Option<StopReason> {
         let q = &self.brief.params;
         let now = p.t;
-        let [v, omega] = p.velocity;
-        let goal_distance_m = distance(p.estimate.position(), self.brief.goal);
+        let v = p.velocity[0];
+        let goal_distance_m = self.goal_distance_m(p);
         let ended = self.active.as_ref().is_some_and(|a| now - a.t0 >= a.traj.duration());
         if self.stopped.is_none() && ended {
             if goal_distance_m <= q.goal_tolerance_m && v.abs() < q.goal_speed_mps {
@@ -26,10 +25,9 @@ impl Navigator {
             }
         }
         if let Some(stop) = &self.stopped {
-            let at_rest = v.abs() < q.rest_speed && omega.abs() < q.rest_speed;
+            let at_rest = self.at_rest(p);
             // A scan stop at the goal: what the scan saw lies beyond it.
-            let scan_stop = matches!(stop.reason, StopReason::CollisionImminent { .. });
-            if scan_stop && at_rest && goal_distance_m <= q.goal_tolerance_m {
+            if stop.is_scan_stop() && at_rest && goal_distance_m <= q.goal_tolerance_m {
                 return Some(StopReason::ReachedGoal);
             }
             if at_rest || now - stop.t > q.stop_timeout_s {

@@ -60,6 +60,13 @@ pub(super) struct Stop {
     pub(super) t: f64,
 }
 
+impl Stop {
+    /// A scan stop (collision imminent): the one the robot may resume from.
+    pub(super) fn is_scan_stop(&self) -> bool {
+        matches!(self.reason, StopReason::CollisionImminent { .. })
+    }
+}
+
 /// What the robot does in a sample.
 #[derive(Debug, Clone)]
 pub(super) enum Decision {
@@ -216,14 +223,10 @@ impl Navigator {
         p: &Perception,
         events: &mut Vec<Event>,
     ) -> Result<Decision, MissionError> {
-        if p.fixed {
-            self.since_fix_m = 0.0;
-        } else if let Some(last) = self.last_estimate {
-            self.since_fix_m += distance(last.position(), p.estimate.position());
-        }
-        if let Some(last) = self.last_estimate {
-            self.since_resume_m += distance(last.position(), p.estimate.position());
-        }
+        let moved =
+            self.last_estimate.map_or(0.0, |l| distance(l.position(), p.estimate.position()));
+        self.since_fix_m = if p.fixed { 0.0 } else { self.since_fix_m + moved };
+        self.since_resume_m += moved;
         self.last_estimate = Some(p.estimate);
         if let Some(scan) = &p.scan {
             self.last_scan.clone_from(scan);
@@ -239,6 +242,17 @@ impl Navigator {
         }
         let restarted = std::mem::take(&mut self.restarted);
         Ok(Decision::Track { reference: self.reference(p), restarted })
+    }
+
+    /// The robot is at rest by the mission's measure: speed and turn rate below `rest_speed`.
+    pub(super) fn at_rest(&self, p: &Perception) -> bool {
+        let rest = self.brief.params.rest_speed;
+        p.velocity[0].abs() < rest && p.velocity[1].abs() < rest
+    }
+
+    /// Distance from the estimate to the goal, m.
+    pub(super) fn goal_distance_m(&self, p: &Perception) -> f64 {
+        distance(p.estimate.position(), self.brief.goal)
     }
 
     /// The reference at `p.t`: the active trajectory, or, once stopped, the estimate itself at

@@ -1,8 +1,8 @@
-//! Safety on the robot's side: it stops (braking to rest where it is) when its bumper is pressed,
-//! when its latest scan shows an obstacle in the area its disc sweeps before it can stop (along
-//! the arcs from its measured to its commanded curvature, forwards or backwards, for the distance of its
-//! braking model (`mission::braking`); backwards also its map, where a forward-looking
-//! scanner is blind), or when its estimate strays too far from the reference. After a scan stop
+//! Safety on the robot's side: it stops (braking to rest where it is) when its bumper is
+//! pressed, when its latest scan shows an obstacle in the area its disc sweeps before it can stop
+//! (along the arcs from its measured to its commanded curvature, forwards or backwards, for the
+//! distance of its braking model, `mission::braking`; backwards also its map, where a
+//! forward-looking scanner is blind), or when its estimate strays too far from the reference. After a scan stop
 //! it sets out again once at rest, on a new plan from its estimate (a bounded number of times:
 //! `[mission] safety_resumes`).
 
@@ -26,15 +26,13 @@ impl Navigator {
     ) {
         let t = p.t;
         let [v, omega] = p.velocity;
-        let rest = self.brief.params.rest_speed;
         if let Some(stop) = &self.stopped {
             // A touch while braking for a scan stop makes it a bumper stop, which ends the
             // mission: the robot does not resume from a contact.
-            let scan_stop = matches!(stop.reason, StopReason::CollisionImminent { .. });
-            if scan_stop && p.bumper {
+            if stop.is_scan_stop() && p.bumper {
                 self.stop(p, StopReason::Bumper { t }, events);
             } else {
-                self.braking.observe(p.estimate, v.abs() < rest && omega.abs() < rest);
+                self.braking.observe(p.estimate, self.at_rest(p));
             }
             return;
         }
@@ -49,12 +47,15 @@ impl Navigator {
         let ahead = self.braking.distance(speed);
         if v != 0.0 {
             // Its turn rate lags the command as its speed does: the arcs from the measured
-            // curvature to the commanded one (five of them) bound where it goes.
+            // curvature to the commanded one (five of them; one where the two agree) bound
+            // where it goes.
             let measured = omega / v;
             let commanded =
                 if cmd * v > 0.0 && cmd.abs() > 1e-3 { cmd_omega / cmd } else { measured };
-            let hit = (0..5).any(|i| {
-                let kappa = measured + (commanded - measured) * f64::from(i) / 4.0;
+            let arcs = if commanded == measured { 1 } else { 5 };
+            let hit = (0..arcs).any(|i| {
+                let f = if arcs == 1 { 0.0 } else { f64::from(i) / f64::from(arcs - 1) };
+                let kappa = measured + (commanded - measured) * f;
                 self.obstacle_on_arc(p, kappa, ahead, v < 0.0)
             });
             if hit {
@@ -83,11 +84,9 @@ impl Navigator {
     ) -> Result<(), MissionError> {
         let q = &self.brief.params;
         let Some(stop) = &self.stopped else { return Ok(()) };
-        let [v, omega] = p.velocity;
-        let at_rest = v.abs() < q.rest_speed && omega.abs() < q.rest_speed;
-        let scan_stop = matches!(stop.reason, StopReason::CollisionImminent { .. });
+        let (at_rest, scan_stop) = (self.at_rest(p), stop.is_scan_stop());
         // At the goal the mission ends instead (see `end`).
-        let at_goal = distance(p.estimate.position(), self.brief.goal) <= q.goal_tolerance_m;
+        let at_goal = self.goal_distance_m(p) <= q.goal_tolerance_m;
         if self.since_resume_m >= q.resume_progress_m {
             self.resumes_in_row = 0;
         }
