@@ -6,10 +6,13 @@
 //! sqrt(2) for a diagonal one. A diagonal move also needs both cells beside it free of
 //! [`LETHAL`]: no corner cutting.
 //!
-//! One byte per cell keeps the planner near 14 bytes per cell in all (see `plan::dstar_lite`). The
-//! penalty table is also kept in the planners' fixed point ([`crate::cost::fixed`]).
+//! The map keeps two bytes per cell: the level, and the moves allowed out of the cell
+//! ([`CostMap::moves`]: the corner rule and lethal cells folded in, updated with the levels), so
+//! the planner stays within 16 bytes per cell in all (see `plan::dstar_lite`). The penalty table
+//! is also kept in the planners' fixed point ([`crate::cost::fixed`]).
 
 use super::fixed::{fits_fixed_point, fixed_table, FIXED_INF, FIXED_STEP};
+use super::moves;
 
 /// Level of a cell that cannot be entered.
 pub const LETHAL: u8 = 255;
@@ -38,6 +41,8 @@ pub struct CostMap {
     width: usize,
     height: usize,
     levels: Vec<u8>,
+    /// Per cell, the moves allowed out of it (bit `k`: [`MOVES`]`[k]`), following the levels.
+    moves: Vec<u8>,
     penalty: Box<[f64; 256]>,
     /// The penalties in the planners' fixed point ([`crate::cost::fixed`]).
     fixed: Box<[u64; 256]>,
@@ -72,6 +77,7 @@ impl CostMap {
         Self {
             width,
             height,
+            moves: moves::all(width, height, &levels),
             levels,
             fixed: Box::new(fixed_table(&table)),
             fixed_point: fits_fixed_point(width, height, &table),
@@ -115,10 +121,22 @@ impl CostMap {
     pub fn level(&self, i: usize) -> u8 {
         self.levels[i]
     }
-    /// Sets the level of cell `i`; returns the old level.
+    /// Sets the level of cell `i`; returns the old level. The allowed moves within one cell of
+    /// it are recomputed when its lethality changes.
     #[inline]
     pub fn set_level(&mut self, i: usize, level: u8) -> u8 {
-        std::mem::replace(&mut self.levels[i], level)
+        let old = std::mem::replace(&mut self.levels[i], level);
+        if (old == LETHAL) != (level == LETHAL) {
+            moves::update_around(&mut self.moves, self.width, self.height, &self.levels, i);
+        }
+        old
+    }
+    /// The moves allowed out of cell `i` (and, the relation being symmetric, into it): bit `k`
+    /// is set when [`MOVES`]`[k]` is allowed, that is when [`CostMap::neighbor`]`(i, k)` is
+    /// `Some`. Kept by the map, so a planner walks the set bits with no bounds or corner checks.
+    #[inline]
+    pub fn moves(&self, i: usize) -> u8 {
+        self.moves[i]
     }
     /// Extra cost of entering cell `i` (infinite if lethal).
     #[inline]
@@ -226,9 +244,10 @@ impl CostMap {
         path.windows(2).try_fold(0.0, |acc, w| self.edge_cost(w[0], w[1]).map(|c| acc + c))
     }
 
-    /// Bytes held by this map (levels and table).
+    /// Bytes held by this map (levels, allowed moves and tables).
     pub fn heap_bytes(&self) -> usize {
         self.levels.capacity()
+            + self.moves.capacity()
             + std::mem::size_of::<[f64; 256]>()
             + std::mem::size_of::<[u64; 256]>()
     }

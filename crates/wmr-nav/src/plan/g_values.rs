@@ -1,16 +1,26 @@
-//! The per-cell state of D* Lite in one table: each cell's g value (`u64` fixed point or `f64`,
-//! see [`super::metric`]) and the index of its open-list record (plus one; 0 for a consistent
-//! cell), side by side in 12 bytes, so that the neighbour test of an expansion (g, then the record
-//! if the cell is inconsistent) reads one cache line and does one bounds check. g is stored XOR
-//! the bits of infinity, so zeroed memory means "g infinite, no record": a new planner's table
-//! is a zeroed allocation, which the system hands out as untouched pages, and only the cells a
-//! search reaches are ever written; building a planner on a large map costs no pass over it.
+//! The per-cell state of D* Lite in one table, 12 bytes a cell: a value (`u64` fixed point or
+//! `f64`, see [`super::metric`]) and a tag, side by side, so that the neighbour test of an
+//! expansion reads one cache line and does one bounds check. The tag says what the value is:
+//!
+//! - `0`: the cell is consistent, g = rhs = the value;
+//! - [`FRESH`]: g is infinite and rhs is the value (finite): the frontier of a search, the one
+//!   kind of inconsistent cell a first plan makes, needs no other storage;
+//! - any other: g is the value (finite) and the tag is the index plus one of the record that
+//!   holds rhs and the key (a cell whose g is known but no longer right, after a change).
+//!
+//! The value is stored XOR the bits of infinity, so zeroed memory means "consistent at
+//! infinity": a new planner's table is a zeroed allocation, which the system hands out as
+//! untouched pages, and only the cells a search reaches are ever written; building a planner on
+//! a large map costs no pass over it.
 
 use super::metric::Metric;
 use std::marker::PhantomData;
 
-/// One cell, 12 bytes: the low and high halves of g's bits XOR those of infinity, and the record
-/// index plus one. An array of integers, so that `vec![[0; 3]; n]` is a zeroed allocation (a
+/// The tag of a cell whose g is infinite and whose rhs is its value.
+pub(crate) const FRESH: u32 = u32::MAX;
+
+/// One cell, 12 bytes: the low and high halves of the value's bits XOR those of infinity, and the
+/// tag. An array of integers, so that `vec![[0; 3]; n]` is a zeroed allocation (a
 /// struct would be written cell by cell).
 type Cell = [u32; 3];
 
@@ -19,7 +29,7 @@ fn g_bits(c: &Cell) -> u64 {
     u64::from(c[0]) | u64::from(c[1]) << 32
 }
 
-/// g value and record slot per cell, infinite and 0 until set.
+/// Value and tag per cell, infinite and 0 (consistent) until set.
 #[derive(Debug, Clone)]
 pub(crate) struct GValues<M> {
     stored: Vec<Cell>,
@@ -27,7 +37,7 @@ pub(crate) struct GValues<M> {
 }
 
 impl<M: Metric> GValues<M> {
-    /// `n` cells, all with infinite g and no record.
+    /// `n` cells, all consistent at infinity.
     pub(crate) fn new(n: usize) -> Self {
         Self { stored: vec![[0; 3]; n], metric: PhantomData }
     }
@@ -35,10 +45,13 @@ impl<M: Metric> GValues<M> {
     /// g value of cell `i`.
     #[inline(always)]
     pub(crate) fn get(&self, i: u32) -> M {
-        M::from_bits(g_bits(&self.stored[i as usize]) ^ M::INF.to_bits())
+        match self.get_both(i) {
+            (_, FRESH) => M::INF,
+            (v, _) => v,
+        }
     }
 
-    /// g value and record slot of cell `i`.
+    /// Value and tag of cell `i`.
     #[inline(always)]
     pub(crate) fn get_both(&self, i: u32) -> (M, u32) {
         let c = &self.stored[i as usize];
@@ -47,10 +60,17 @@ impl<M: Metric> GValues<M> {
 
     /// g value of cell `i`, `None` off the table.
     pub(crate) fn try_get(&self, i: usize) -> Option<M> {
-        self.stored.get(i).map(|c| M::from_bits(g_bits(c) ^ M::INF.to_bits()))
+        (i < self.stored.len()).then(|| self.get(i as u32))
     }
 
-    /// Sets the g value of cell `i`.
+    /// Sets the value and the tag of cell `i`.
+    #[inline(always)]
+    pub(crate) fn set_both(&mut self, i: u32, v: M, tag: u32) {
+        let b = v.to_bits() ^ M::INF.to_bits();
+        self.stored[i as usize] = [b as u32, (b >> 32) as u32, tag];
+    }
+
+    /// Sets the value of cell `i`.
     #[inline(always)]
     pub(crate) fn set(&mut self, i: u32, g: M) {
         let b = g.to_bits() ^ M::INF.to_bits();
@@ -59,13 +79,13 @@ impl<M: Metric> GValues<M> {
         c[1] = (b >> 32) as u32;
     }
 
-    /// Sets the record slot of cell `i`.
+    /// Sets the tag of cell `i`.
     #[inline(always)]
-    pub(crate) fn set_slot(&mut self, i: u32, slot: u32) {
+    pub(crate) fn set_tag(&mut self, i: u32, slot: u32) {
         self.stored[i as usize][2] = slot;
     }
 
-    /// All g values back to infinity and all slots to 0 (a fresh zeroed allocation).
+    /// Every cell back to consistent at infinity (a fresh zeroed allocation).
     pub(crate) fn reset(&mut self) {
         self.stored = vec![[0; 3]; self.stored.len()];
     }
@@ -87,10 +107,16 @@ mod tests {
         assert!((0..4).all(|i| g.get(i) == f64::INFINITY && g.get_both(i).1 == 0));
         for (i, v) in [(0, 0.0), (1, 1.5), (2, f64::INFINITY), (3, 1e300)] {
             g.set(i, v);
-            g.set_slot(i, 7 * i + 1);
+            g.set_tag(i, 7 * i + 1);
             assert_eq!(g.get(i).to_bits(), v.to_bits());
             assert_eq!(g.get_both(i).1, 7 * i + 1);
         }
+        // A fresh cell's g is infinite, whatever its value (its rhs).
+        g.set_both(1, 2.5, FRESH);
+        assert_eq!(g.get(1), f64::INFINITY);
+        assert_eq!(g.get_both(1), (2.5, FRESH));
+        assert_eq!(g.try_get(1), Some(f64::INFINITY));
+        g.set_both(1, 1.5, 0);
         assert_eq!(g.try_get(1), Some(1.5));
         assert_eq!(g.try_get(4), None);
         g.reset();

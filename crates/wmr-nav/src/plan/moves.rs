@@ -1,20 +1,9 @@
-//! Per-cell bytes of allowed moves: bit `k` of a cell's byte is set when move `k` of
-//! [`crate::cost::MOVES`] is allowed out of it (both ends not lethal, on the map, and for a diagonal
-//! both side cells not lethal: the corner rule). The relation is symmetric, so the same bits give
-//! the moves *into* the cell. The planner's inner loop then needs no bounds or corner checks: it
-//! walks the set bits, and a neighbour's index is the cell's plus a fixed offset.
-//!
-//! The bytes are computed lazily, the first time a cell is looked at, so a search touches (and a
-//! map's construction allocates but does not write) only what it needs: a byte holds the mask
-//! XOR [`UNKNOWN`], which is not a possible mask (diagonals without any straight move), so a
-//! zeroed byte means "not computed yet" and the table starts as zeroed memory. When cells change
-//! level, the bytes within one cell of them are forgotten ([`MoveMasks::forget_around`]) and
-//! recomputed on their next use.
+//! The planners' view of a move: the index offset and the coordinates of the neighbour it leads
+//! to. Which moves a cell allows is the cost layer's byte ([`crate::cost::CostMap::moves`]); a
+//! search walks its set bits, and the neighbour by an allowed move is always on the map, so
+//! neither needs a bounds or corner check.
 
-use crate::cost::{CostMap, LETHAL, MOVES};
-
-/// A byte no cell can have: the four diagonals without the straight moves they need.
-const UNKNOWN: u8 = 0xF0;
+use crate::cost::MOVES;
 
 /// The index offset of each move on a map `width` cells wide, as a `u32` to add with wrapping
 /// (the neighbour of an allowed move is always on the map, so the sum is its index).
@@ -29,242 +18,25 @@ pub(crate) fn neighbour_coords(col: u32, row: u32, k: usize) -> (u32, u32) {
     (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr))
 }
 
-/// The allowed moves given which of the eight neighbours (bit `k`: the neighbour by move `k`) are
-/// on the map and not lethal: a straight move needs its neighbour, a diagonal one also the two
-/// straight neighbours beside it (the corner rule).
-const CORNER_RULE: [u8; 256] = corner_rule();
-
-const fn corner_rule() -> [u8; 256] {
-    let mut t = [0u8; 256];
-    let mut f = 0;
-    while f < 256 {
-        let mut m = (f & 0x0f) as u8;
-        // Diagonals 4..8 are (E, S), (W, S), (W, N), (E, N): straight bits 0 E, 1 S, 2 W, 3 N.
-        let sides = [(0, 1), (2, 1), (2, 3), (0, 3)];
-        let mut d = 0;
-        while d < 4 {
-            let need = (1 << (4 + d)) | (1 << sides[d].0) | (1 << sides[d].1);
-            if f & need == need {
-                m |= 1 << (4 + d);
-            }
-            d += 1;
-        }
-        t[f] = m;
-        f += 1;
-    }
-    t
-}
-
-/// [`CORNER_RULE`] indexed by the neighbours in reading order (bit `j`: the `j`-th of the
-/// north-west, north, north-east, west, east, south-west, south and south-east neighbours),
-/// the order in which [`mask_of`] gathers them.
-const CORNER_RULE_READING: [u8; 256] = corner_rule_reading();
-
-const fn corner_rule_reading() -> [u8; 256] {
-    // Move `k` of [`MOVES`] is the neighbour `READING[k]` in reading order.
-    const READING: [usize; 8] = [4, 6, 3, 1, 7, 5, 0, 2];
-    let mut t = [0u8; 256];
-    let mut r = 0;
-    while r < 256 {
-        let mut f = 0;
-        let mut k = 0;
-        while k < 8 {
-            f |= ((r >> READING[k]) & 1) << k;
-            k += 1;
-        }
-        t[r] = CORNER_RULE[f];
-        r += 1;
-    }
-    t
-}
-
-/// Four levels from index `a` as a little-endian word (byte `j`: the level of cell `a + j`).
-#[inline(always)]
-fn word(lv: &[u8], a: usize) -> u32 {
-    let b: [u8; 4] = lv[a..a + 4].try_into().expect("a slice of four");
-    u32::from_le_bytes(b)
-}
-
-/// The mask of cell `i` at `(col, row)`, computed from the levels: inline for a cell inside the
-/// border (all eight neighbours exist), out of line on the border. Inside, the eight neighbours'
-/// levels are read as three words (one per row) and packed into one `u64` in reading order; a
-/// byte is lethal when it is `0xFF`, so the bytes of its complement that are not zero are the
-/// free neighbours: `((x & 0x7F..) + 0x7F..) | x` has the high bit of every byte that is not
-/// zero (no carry crosses a byte), and a multiplication gathers the eight high bits into one
-/// byte (the product's terms land on distinct bits, so nothing carries into the top byte).
-#[inline(always)]
-pub(crate) fn mask_of(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
-    const _: () = assert!(LETHAL == 0xFF);
-    let lv = costs.levels();
-    let (w, h) = (costs.width(), costs.height());
-    if col.wrapping_sub(1) < w.wrapping_sub(2) && row.wrapping_sub(1) < h.wrapping_sub(2) {
-        if lv[i] == LETHAL {
-            return 0;
-        }
-        // North row from its west cell; middle row from the west neighbour; south row from the
-        // cell before its west one (so that the word never reads past the map's last cell).
-        let n = u64::from(word(lv, i - w - 1)) & 0xFF_FFFF;
-        let m = u64::from(word(lv, i - 1));
-        let s = u64::from(word(lv, i + w - 2)) >> 8;
-        let v = n | (m & 0xFF) << 24 | (m >> 16 & 0xFF) << 32 | s << 40;
-        let x = !v;
-        const LOW7: u64 = 0x7F7F_7F7F_7F7F_7F7F;
-        let free = (((x & LOW7) + LOW7) | x) & !LOW7;
-        let r = ((free >> 7).wrapping_mul(0x0102_0408_1020_4080) >> 56) as usize;
-        return CORNER_RULE_READING[r];
-    }
-    mask_on_border(costs, i, col, row)
-}
-
-/// [`mask_of`] for a cell on the map's border (or a map less than three cells wide or high).
-#[cold]
-#[inline(never)]
-fn mask_on_border(costs: &CostMap, i: usize, col: usize, row: usize) -> u8 {
-    let lv = costs.levels();
-    if lv[i] == LETHAL {
-        return 0;
-    }
-    let (w, h) = (costs.width(), costs.height());
-    let on = |dc: i32, dr: i32| {
-        let (c, r) = (col as i64 + i64::from(dc), row as i64 + i64::from(dr));
-        c >= 0 && r >= 0 && (c as usize) < w && (r as usize) < h
-    };
-    let f = MOVES.iter().enumerate().fold(0u8, |f, (k, &(dc, dr, _))| {
-        let j = (i as i64 + i64::from(dr) * w as i64 + i64::from(dc)) as usize;
-        f | (u8::from(on(dc, dr) && lv[j] != LETHAL) << k)
-    });
-    CORNER_RULE[f as usize]
-}
-
-/// The lazily computed move bytes of every cell.
-#[derive(Debug, Clone)]
-pub(crate) struct MoveMasks {
-    stored: Vec<u8>,
-}
-
-impl MoveMasks {
-    /// Bytes for `n` cells, none computed (zeroed memory).
-    pub(crate) fn new(n: usize) -> Self {
-        Self { stored: vec![0; n] }
-    }
-
-    /// The mask of cell `i` at `(col, row)`, computed and kept if not known yet.
-    #[inline(always)]
-    pub(crate) fn get(&mut self, costs: &CostMap, i: u32, col: u32, row: u32) -> u8 {
-        let s = self.stored[i as usize];
-        if s != 0 {
-            return s ^ UNKNOWN;
-        }
-        let m = mask_of(costs, i as usize, col as usize, row as usize);
-        self.stored[i as usize] = m ^ UNKNOWN;
-        m
-    }
-
-    /// The mask of cell `i`, without keeping it.
-    #[inline]
-    pub(crate) fn peek(&self, costs: &CostMap, i: u32, col: u32, row: u32) -> u8 {
-        match self.stored[i as usize] {
-            0 => mask_of(costs, i as usize, col as usize, row as usize),
-            s => s ^ UNKNOWN,
-        }
-    }
-
-    /// Forgets the masks of the cells within one cell of `(col, row)` (the only ones a level
-    /// change there can alter: its own moves, the moves into it, and the diagonals beside it).
-    pub(crate) fn forget_around(&mut self, width: usize, height: usize, col: usize, row: usize) {
-        for r in row.saturating_sub(1)..=(row + 1).min(height - 1) {
-            for c in col.saturating_sub(1)..=(col + 1).min(width - 1) {
-                self.stored[r * width + c] = 0;
-            }
-        }
-    }
-
-    /// Bytes held (capacity-based).
-    pub(crate) fn heap_bytes(&self) -> usize {
-        self.stored.capacity()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cost::CostMap;
 
-    fn xorshift(s: &mut u64) -> u64 {
-        *s ^= *s << 13;
-        *s ^= *s >> 7;
-        *s ^= *s << 17;
-        *s
-    }
-
-    /// Inside the border, the packed computation of [`mask_of`] against the generic one of
-    /// [`mask_on_border`], for every pattern of lethal cells around a cell and off-lethal levels
-    /// of every kind, on maps whose cell is next to the border (the words' extra bytes).
+    /// Offsets and neighbour coordinates lead to the neighbours of [`CostMap::neighbor`].
     #[test]
-    fn packed_masks_match_the_generic_rule() {
-        for (w, h, c, r) in [(3, 3, 1, 1), (4, 3, 2, 1), (3, 4, 1, 2), (5, 5, 2, 2), (4, 4, 2, 2)] {
-            for pattern in 0u32..512 {
-                let mut m = CostMap::from_blocked(w, h, &vec![false; w * h]);
-                let mut k = 0;
-                for rr in r - 1..=r + 1 {
-                    for cc in c - 1..=c + 1 {
-                        let lvl = if pattern >> k & 1 == 1 {
-                            LETHAL
-                        } else {
-                            [0, 1, 127, 128, 254][k % 5]
-                        };
-                        m.set_level(rr * w + cc, lvl);
-                        k += 1;
-                    }
-                }
-                let i = r * w + c;
-                assert_eq!(
-                    mask_of(&m, i, c, r),
-                    mask_on_border(&m, i, c, r),
-                    "{w}x{h} {pattern:09b}"
-                );
-            }
-        }
-    }
-
-    /// The masks, offsets and neighbour coordinates give exactly the moves of
-    /// [`CostMap::neighbor`], before and after random level changes.
-    #[test]
-    fn masks_match_the_cost_map() {
-        let mut s = 99u64;
-        for _ in 0..60 {
-            let (w, h) = (1 + (xorshift(&mut s) % 7) as usize, 1 + (xorshift(&mut s) % 7) as usize);
-            let blocked: Vec<bool> =
-                (0..w * h).map(|_| xorshift(&mut s).is_multiple_of(3)).collect();
-            let mut m = CostMap::from_blocked(w, h, &blocked);
-            let mut masks = MoveMasks::new(w * h);
+    fn offsets_and_coordinates_match_the_cost_map() {
+        for (w, h) in [(1, 1), (3, 2), (5, 7), (8, 3)] {
+            let m = CostMap::from_blocked(w, h, &vec![false; w * h]);
             let off = offsets(w);
-            for round in 0..3 {
-                for i in 0..w * h {
-                    let (c, r) = m.coords(i);
-                    let (cu, ru) = (c as u32, r as u32);
-                    let peeked = masks.peek(&m, i as u32, cu, ru);
-                    let mask = masks.get(&m, i as u32, cu, ru);
-                    assert_eq!(peeked, mask);
-                    assert_ne!(mask, UNKNOWN);
-                    let mine: Vec<usize> = (0..8)
-                        .filter(|k| mask >> k & 1 == 1)
-                        .map(|k| {
-                            let j = (i as u32).wrapping_add(off[k]) as usize;
-                            let (nc, nr) = neighbour_coords(cu, ru, k);
-                            assert_eq!(m.coords(j), (nc as usize, nr as usize));
-                            j
-                        })
-                        .collect();
-                    let theirs: Vec<usize> = (0..8).filter_map(|k| m.neighbor(i, k)).collect();
-                    assert_eq!(mine, theirs, "cell {i} of {w}x{h}, round {round}");
-                }
-                // Flip a few cells and forget the masks around them.
-                for _ in 0..3 {
-                    let i = (xorshift(&mut s) as usize) % (w * h);
-                    let lvl = if m.is_blocked(i) { 0 } else { LETHAL };
-                    m.set_level(i, lvl);
-                    let (c, r) = m.coords(i);
-                    masks.forget_around(w, h, c, r);
+            for i in 0..w * h {
+                let (c, r) = m.coords(i);
+                for k in 0..8 {
+                    if let Some(j) = m.neighbor(i, k) {
+                        assert_eq!((i as u32).wrapping_add(off[k]) as usize, j);
+                        let (nc, nr) = neighbour_coords(c as u32, r as u32, k);
+                        assert_eq!(m.coords(j), (nc as usize, nr as usize));
+                    }
                 }
             }
         }

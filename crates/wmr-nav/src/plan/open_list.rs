@@ -28,6 +28,8 @@ pub(crate) trait Queue<K>: Clone + Debug {
     fn pop(&mut self);
     /// Removes everything.
     fn clear(&mut self);
+    /// Removes everything, appending the cell of every entry to `cells` (in no given order).
+    fn drain_cells(&mut self, cells: &mut Vec<u32>);
     /// Number of entries (stale ones included).
     fn len(&self) -> usize;
     /// Bytes held (capacity-based).
@@ -203,6 +205,13 @@ impl Queue<u64> for RadixQueue {
         }
     }
 
+    fn drain_cells(&mut self, cells: &mut Vec<u32>) {
+        for b in self.buckets.iter().chain(std::iter::once(&self.below)) {
+            cells.extend(b.iter().map(|e| e.cell));
+        }
+        self.clear();
+    }
+
     fn clear(&mut self) {
         for b in self.buckets.iter_mut() {
             b.clear();
@@ -244,6 +253,9 @@ impl Queue<u128> for HeapQueue {
     }
     fn clear(&mut self) {
         self.heap.clear();
+    }
+    fn drain_cells(&mut self, cells: &mut Vec<u32>) {
+        cells.extend(self.heap.drain().map(|Reverse((_, c))| c));
     }
     fn len(&self) -> usize {
         self.heap.len()

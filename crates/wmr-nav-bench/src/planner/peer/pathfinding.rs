@@ -1,6 +1,6 @@
 //! The `pathfinding` crate's A* on our planner graph: the first-plan baseline.
 
-use wmr_nav::cost::{CostMap, LETHAL, SQRT2};
+use wmr_nav::cost::{CostMap, MOVES};
 
 /// f64 cost with the total order, as `pathfinding` needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,36 +31,20 @@ impl pathfinding::num_traits::Zero for OrdCost {
     }
 }
 
-/// The successors of `u`, computed as a user of the crate would: coordinates once, bounds and
-/// corner checks inline, no allocation.
+/// The successors of `u`, computed as a user of the crate would with our cost map: the map's
+/// byte of allowed moves (the same one D* Lite reads), fixed index offsets, no allocation.
 fn successors(costs: &CostMap, u: usize) -> impl Iterator<Item = (usize, OrdCost)> + '_ {
     let mut out = [(0usize, OrdCost(0.0)); 8];
     let mut n = 0;
-    let lv = costs.levels();
-    if lv[u] != LETHAL {
-        let w = costs.width();
-        let (c, r) = (u % w, u / w);
-        let free = |i: usize| lv[i] != LETHAL;
-        let fe = c + 1 < w && free(u + 1);
-        let fw = c > 0 && free(u - 1);
-        let fs = r + 1 < costs.height() && free(u + w);
-        let fn_ = r > 0 && free(u - w);
-        let cand = [
-            (fe, u + 1, 1.0),
-            (fs, u + w, 1.0),
-            (fw, u.wrapping_sub(1), 1.0),
-            (fn_, u.wrapping_sub(w), 1.0),
-            (fe && fs, u + w + 1, SQRT2),
-            (fw && fs, (u + w).wrapping_sub(1), SQRT2),
-            (fw && fn_, u.wrapping_sub(w + 1), SQRT2),
-            (fe && fn_, u.wrapping_sub(w).wrapping_add(1), SQRT2),
-        ];
-        for (ok, j, step) in cand {
-            if ok && (step == 1.0 || free(j)) {
-                out[n] = (j, OrdCost(step + costs.penalty(j)));
-                n += 1;
-            }
-        }
+    let w = costs.width();
+    let mut mask = costs.moves(u);
+    while mask != 0 {
+        let k = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let (dc, dr, step) = MOVES[k];
+        let j = (u as isize + dr as isize * w as isize + dc as isize) as usize;
+        out[n] = (j, OrdCost(step + costs.penalty(j)));
+        n += 1;
     }
     out.into_iter().take(n)
 }

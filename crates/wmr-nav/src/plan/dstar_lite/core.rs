@@ -4,33 +4,32 @@
 use crate::cost::{CostMap, MOVES};
 use crate::plan::g_values::GValues;
 use crate::plan::metric::Metric;
-use crate::plan::moves::{self, MoveMasks};
+use crate::plan::moves;
 use crate::plan::open_list::Queue;
 use crate::plan::row_divider::RowDivider;
 use crate::plan::PlanStats;
 
-/// An inconsistent vertex: its rhs value and the key of its newest open-list entry (older
-/// entries of the cell, with other keys, are stale).
+/// An inconsistent vertex whose g is finite: its rhs value and the key of its newest open-list
+/// entry (older entries of the cell, with other keys, are stale).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Record<M: Metric> {
     pub rhs: M,
     pub key: M::Key,
-    /// The cell, or `u32::MAX` for a free record.
-    pub cell: u32,
 }
 
 /// D* Lite on one arithmetic.
 #[derive(Debug, Clone)]
 pub(crate) struct Core<M: Metric> {
     pub costs: CostMap,
-    /// Per cell: g, and 0 if consistent, else its record's index plus one (the slot).
+    /// Per cell: a value and a tag (see [`crate::plan::g_values`]): consistent, fresh (g
+    /// infinite, rhs the value) or g with a record's index plus one.
     pub g: GValues<M>,
     pub records: Vec<Record<M>>,
     /// Indices of free records.
     pub free: Vec<u32>,
     pub open: M::Queue,
-    /// Allowed moves of each cell (lazily computed).
-    pub moves: MoveMasks,
+    /// Number of inconsistent vertices.
+    pub open_count: usize,
     /// Index offset of each move.
     pub off: [u32; 8],
     pub div: RowDivider,
@@ -44,12 +43,9 @@ pub(crate) struct Core<M: Metric> {
     pub found: bool,
     pub pending: bool,
     /// Whether some open-list key may be out of date (computed before the last change of the
-    /// start and `km`); until then a popped key is always fresh and is not recomputed.
+    /// start and `km`); until then a popped key is always fresh and is not recomputed, and every
+    /// inconsistent vertex has an entry with its exact key.
     pub stale_keys: bool,
-    /// Whether the open list may hold an underconsistent vertex (false from the start of a
-    /// search until one is made; back to false when no vertex is inconsistent). While it is
-    /// false, every rhs is at most its g.
-    pub maybe_under: bool,
     pub stats: PlanStats,
 }
 
@@ -62,7 +58,7 @@ impl<M: Metric> Core<M> {
             records: Vec::new(),
             free: Vec::new(),
             open: M::Queue::new(),
-            moves: MoveMasks::new(n),
+            open_count: 0,
             off: moves::offsets(costs.width()),
             div: RowDivider::new(costs.width().max(1) as u32),
             costs,
@@ -75,7 +71,6 @@ impl<M: Metric> Core<M> {
             found: false,
             pending: true,
             stale_keys: false,
-            maybe_under: false,
             stats: PlanStats::default(),
         };
         p.init(start, goal);
@@ -88,6 +83,7 @@ impl<M: Metric> Core<M> {
         self.records.clear();
         self.free.clear();
         self.open.clear();
+        self.open_count = 0;
         self.init(start, goal);
     }
 
@@ -100,16 +96,14 @@ impl<M: Metric> Core<M> {
         self.found = false;
         self.pending = true;
         self.stale_keys = false;
-        self.maybe_under = false;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let (c, r) = self.div.coords(goal);
-        let key = self.key_at(c, r, M::INF, M::ZERO);
-        self.set_record(goal, 0, M::ZERO, key);
+        self.set_rhs(goal, c, r, M::ZERO);
     }
 
     /// Number of inconsistent vertices.
     pub fn open_len(&self) -> usize {
-        self.records.len() - self.free.len()
+        self.open_count
     }
 
     /// Bytes held by the buffers.
@@ -119,7 +113,6 @@ impl<M: Metric> Core<M> {
             + self.records.capacity() * std::mem::size_of::<Record<M>>()
             + self.free.capacity() * std::mem::size_of::<u32>()
             + self.open.heap_bytes()
-            + self.moves.heap_bytes()
             + self.costs.heap_bytes()
     }
 
@@ -135,13 +128,13 @@ impl<M: Metric> Core<M> {
     pub fn update_cells(&mut self, changes: &[(usize, u8)]) {
         let mut affected: Vec<u32> = Vec::new();
         let (w, h) = (self.costs.width(), self.costs.height());
+        // The cost map recomputes the allowed moves around each cell whose lethality changes.
         for &(i, level) in changes {
             if self.costs.set_level(i, level) == level {
                 continue;
             }
             self.stats.cells_changed += 1;
             let (c, r) = (i % w, i / w);
-            self.moves.forget_around(w, h, c, r);
             for rr in r.saturating_sub(1)..=(r + 1).min(h - 1) {
                 for cc in c.saturating_sub(1)..=(c + 1).min(w - 1) {
                     affected.push((rr * w + cc) as u32);
@@ -158,7 +151,7 @@ impl<M: Metric> Core<M> {
         for v in affected {
             if v != self.goal {
                 let (cv, rv) = self.div.coords(v);
-                let r = self.compute_rhs(v, cv, rv);
+                let r = self.compute_rhs(v);
                 self.set_rhs(v, cv, rv, r);
             }
         }
@@ -190,8 +183,7 @@ impl<M: Metric> Core<M> {
         let mut steps: Vec<f64> = Vec::with_capacity(room);
         let mut cur = self.start;
         while cur != self.goal {
-            let (c, r) = self.div.coords(cur);
-            let mut mask = self.moves.peek(&self.costs, cur, c, r);
+            let mut mask = self.costs.moves(cur as usize);
             let mut best = M::INF;
             let mut next = u32::MAX;
             let mut step = 0usize;

@@ -1,19 +1,32 @@
 //! ComputeShortestPath and its parts: the expansion of a popped vertex, rhs bookkeeping, keys and
 //! the `km` synchronisation.
 //!
-//! The inner loop works on `u32` cell indices and the allowed-move byte of the popped vertex: its
-//! coordinates are found once per pop (without a hardware division), each neighbour's index is
-//! the vertex's plus the move's offset and its coordinates the vertex's plus the move's step, so
-//! no bounds check, corner check or division is left per neighbour.
+//! The inner loop works on `u32` cell indices and the cost map's byte of allowed moves of the
+//! popped vertex: its coordinates are found once per pop (without a hardware division), each
+//! neighbour's index is the vertex's plus the move's offset and its coordinates the vertex's plus
+//! the move's step, so no bounds check, corner check or division is left per neighbour.
+//!
+//! A cell's state is its value and tag (see [`crate::plan::g_values`]). The search frontier is
+//! made of *fresh* cells (g infinite, rhs the value), which need no record: a first plan writes
+//! nothing but the cells it reaches and the open list. Cells whose g is finite and wrong (after
+//! a change of the map) keep their rhs and key in a record.
 //!
 //! The open list has lazy deletion: a vertex whose key changes gets a new entry, and an entry is
-//! acted on only if its cell is inconsistent and its key is the one in the cell's record.
+//! acted on only if it is the vertex's newest: a record holds its key; a fresh cell's newest
+//! entry is the first of its entries to come up that is not below the key of its value.
 
 use super::core::{Core, Record};
+use crate::plan::g_values::FRESH;
 use crate::plan::metric::Metric;
 use crate::plan::moves::neighbour_coords;
 use crate::plan::open_list::Queue;
 use std::time::Instant;
+
+/// Whether a tag is that of a consistent or a fresh cell (whose rhs is its value).
+#[inline(always)]
+fn rhs_is_value(tag: u32) -> bool {
+    tag.wrapping_add(1) <= 1
+}
 
 impl<M: Metric> Core<M> {
     /// ComputeShortestPath (see `DStarLite::compute`).
@@ -29,8 +42,8 @@ impl<M: Metric> Core<M> {
         }
         self.sync_km();
         // Stale entries stay in the open list until their key comes up; a search that stops
-        // early leaves them there, so the list is rebuilt from the records when they dominate.
-        if self.open.len() > 2 * self.open_len() + 4096 {
+        // early leaves them there, so the list is rebuilt when they dominate.
+        if self.open.len() > 2 * self.open_count + 4096 {
             self.rebuild_open_list();
         }
         let start = self.start;
@@ -42,37 +55,60 @@ impl<M: Metric> Core<M> {
                 break;
             }
             self.open.pop();
-            let (gu, slot) = self.g.get_both(u);
-            if slot == 0 {
+            let (val, tag) = self.g.get_both(u);
+            if tag == 0 {
                 continue;
             }
-            let rec = self.records[slot as usize - 1];
+            let (cu, ru) = self.div.coords(u);
+            if tag == FRESH {
+                let current = self.key_at(cu, ru, M::INF, val);
+                if key < current {
+                    // Without a move since the keys were computed, an entry of an older, lower
+                    // value, while the entry with the current key is still in the list; after
+                    // one, an old key, a lower bound of the current one, which goes in instead.
+                    if self.stale_keys {
+                        self.open.push(current, u);
+                        self.stats.heap_pushes += 1;
+                    }
+                    continue;
+                }
+                // An entry above the current key cannot come up while the cell is fresh: the
+                // cell's newest entry is not above it and comes first. (With `f64` keys after a
+                // move, rounding can put the newest entry just above; it is acted on, as a
+                // record's is.)
+                self.stats.heap_pops += 1;
+                self.stats.expansions += 1;
+                // Overconsistent: g becomes rhs, and the value already holds it.
+                self.g.set_tag(u, 0);
+                self.open_count -= 1;
+                self.expand_overconsistent(u, cu, ru, val);
+                continue;
+            }
+            let rec = self.records[tag as usize - 1];
             if rec.key != key {
                 continue;
             }
             self.stats.heap_pops += 1;
-            let (cu, ru) = self.div.coords(u);
             // A key computed with the current start and km equals the fresh one exactly (g only
             // changes when a vertex is expanded), so it is recomputed only after a move; an old
             // key is a lower bound of the fresh one.
             if self.stale_keys {
-                let fresh = self.key_at(cu, ru, gu, rec.rhs);
+                let fresh = self.key_at(cu, ru, val, rec.rhs);
                 if key < fresh {
-                    self.records[slot as usize - 1].key = fresh;
+                    self.records[tag as usize - 1].key = fresh;
                     self.open.push(fresh, u);
                     self.stats.heap_pushes += 1;
                     continue;
                 }
             }
             self.stats.expansions += 1;
-            if gu > rec.rhs {
-                self.expand_overconsistent(u, slot, cu, ru, rec.rhs);
+            if val > rec.rhs {
+                self.g.set(u, rec.rhs);
+                self.free_record(u, tag);
+                self.expand_overconsistent(u, cu, ru, rec.rhs);
             } else {
-                self.expand_underconsistent(u, cu, ru, gu, rec.rhs);
+                self.expand_underconsistent(u, tag, cu, ru, val, rec.rhs);
             }
-        }
-        if self.open_len() == 0 {
-            self.maybe_under = false;
         }
         let gs = self.g.get(start);
         self.found = gs < M::INF && gs == self.rhs(start);
@@ -86,52 +122,66 @@ impl<M: Metric> Core<M> {
         self.stats.total_compute += dt;
     }
 
-    /// `u`'s goal distance is now known (`gnew`, its rhs): fix it and lower the rhs of its
-    /// predecessors (the graph is undirected; entering `u` costs the step plus its penalty).
+    /// `u`'s goal distance is now known and set (`gnew`): lower the rhs of its predecessors (the
+    /// graph is undirected; entering `u` costs the step plus its penalty).
     #[inline(always)]
-    fn expand_overconsistent(&mut self, u: u32, slot: u32, cu: u32, ru: u32, gnew: M) {
-        self.g.set(u, gnew);
-        self.free_record(u, slot);
+    fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: M) {
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mut mask = self.moves.get(&self.costs, u, cu, ru);
+        let mut mask = self.costs.moves(u as usize);
         while mask != 0 {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             // No test for the goal: its rhs is always 0 and a candidate at least 1, so it is
             // never lowered here.
             let s = u.wrapping_add(self.off[k]);
+            // Added in the order of `compute_rhs` and of the test of `expand_underconsistent`
+            // (with `f64` costs the sums must be equal to the bit).
             let cand = M::STEP[k].add(c_in).add(gnew);
-            // g and the slot share a cache line.
-            let (gs, slot_s) = self.g.get_both(s);
-            // Without underconsistent vertices every rhs is at most its g: a candidate not below
-            // g changes nothing, and the records need not be looked at (the common case of a
-            // neighbour already expanded).
-            if !self.maybe_under && cand >= gs {
+            let (val, tag) = self.g.get_both(s);
+            if rhs_is_value(tag) {
+                // Consistent or fresh: rhs is the value. The common case of a first plan is a
+                // neighbour already expanded, which this one test leaves.
+                if cand >= val {
+                    continue;
+                }
+                self.stats.vertex_updates += 1;
+                let (cs, rs) = neighbour_coords(cu, ru, k);
+                if tag == FRESH || val == M::INF {
+                    // g stays infinite, rhs becomes cand: fresh.
+                    self.open_count += usize::from(tag == 0);
+                    self.g.set_both(s, cand, FRESH);
+                    let key = self.key_at(cs, rs, M::INF, cand);
+                    self.open.push(key, s);
+                    self.stats.heap_pushes += 1;
+                } else {
+                    // Consistent at a finite g above cand: overconsistent, with a record.
+                    let key = self.key_at(cs, rs, val, cand);
+                    self.set_record(s, 0, cand, key);
+                }
                 continue;
             }
-            let rhs_s = if slot_s == 0 { gs } else { self.records[slot_s as usize - 1].rhs };
+            let rhs_s = self.records[tag as usize - 1].rhs;
             if cand < rhs_s {
                 self.stats.vertex_updates += 1;
-                if cand == gs {
-                    // slot_s != 0: a consistent s has rhs == g, not above cand.
-                    self.free_record(s, slot_s);
+                if cand == val {
+                    self.free_record(s, tag);
                 } else {
-                    self.maybe_under |= gs < cand;
                     let (cs, rs) = neighbour_coords(cu, ru, k);
-                    let key = self.key_at(cs, rs, gs, cand);
-                    self.set_record(s, slot_s, cand, key);
+                    let key = self.key_at(cs, rs, val, cand);
+                    self.set_record(s, tag, cand, key);
                 }
             }
         }
     }
 
-    /// Underconsistent `u`: raise it to infinity and repair the predecessors whose rhs relied
-    /// on its old g value `gold`.
-    fn expand_underconsistent(&mut self, u: u32, cu: u32, ru: u32, gold: M, rhs: M) {
+    /// Underconsistent `u` (tag `tag`, g `gold` below its rhs `rhs`): raise it to infinity and
+    /// repair the predecessors whose rhs relied on its old g value.
+    fn expand_underconsistent(&mut self, u: u32, tag: u32, cu: u32, ru: u32, gold: M, rhs: M) {
+        self.free_record(u, tag);
         self.g.set(u, M::INF);
         self.set_rhs(u, cu, ru, rhs);
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mut mask = self.moves.get(&self.costs, u, cu, ru);
+        let mut mask = self.costs.moves(u as usize);
         while mask != 0 {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
@@ -139,27 +189,27 @@ impl<M: Metric> Core<M> {
             // The goal's rhs (0) never equals a positive cost: it is never recomputed here.
             if self.rhs(s) == M::STEP[k].add(c_in).add(gold) {
                 let (cs, rs) = neighbour_coords(cu, ru, k);
-                let r = self.compute_rhs(s, cs, rs);
+                let r = self.compute_rhs(s);
                 self.set_rhs(s, cs, rs, r);
             }
         }
     }
 
-    /// rhs of `v`: in its record if inconsistent, else equal to g.
+    /// rhs of `v`.
     #[inline(always)]
     pub(super) fn rhs(&self, v: u32) -> M {
         match self.g.get_both(v) {
-            (g, 0) => g,
-            (_, s) => self.records[s as usize - 1].rhs,
+            (val, tag) if rhs_is_value(tag) => val,
+            (_, tag) => self.records[tag as usize - 1].rhs,
         }
     }
 
-    /// `v` (record index plus one `slot`, 0 for none) is inconsistent with rhs `rhs` and key
+    /// `v` (tag `tag`: 0 or a record's) has a finite g and is inconsistent with rhs `rhs` and key
     /// `key`: records it, and puts an entry in the open list unless its newest one has that key.
     #[inline(always)]
-    pub(super) fn set_record(&mut self, v: u32, slot: u32, rhs: M, key: M::Key) {
-        if slot == 0 {
-            let rec = Record { rhs, key, cell: v };
+    fn set_record(&mut self, v: u32, tag: u32, rhs: M, key: M::Key) {
+        if tag == 0 {
+            let rec = Record { rhs, key };
             let i = match self.free.pop() {
                 Some(i) => {
                     self.records[i as usize] = rec;
@@ -174,9 +224,10 @@ impl<M: Metric> Core<M> {
                     self.records.len() as u32 - 1
                 }
             };
-            self.g.set_slot(v, i + 1);
+            self.g.set_tag(v, i + 1);
+            self.open_count += 1;
         } else {
-            let rec = &mut self.records[slot as usize - 1];
+            let rec = &mut self.records[tag as usize - 1];
             rec.rhs = rhs;
             if rec.key == key {
                 return;
@@ -187,40 +238,54 @@ impl<M: Metric> Core<M> {
         self.stats.heap_pushes += 1;
     }
 
-    /// `v` (record index plus one `slot`, not 0) is consistent: its record is freed, and its
+    /// `v` (with record tag `tag`) is consistent at its value: its record is freed, and its
     /// open-list entries are stale.
     #[inline(always)]
-    fn free_record(&mut self, v: u32, slot: u32) {
-        self.records[slot as usize - 1].cell = u32::MAX;
+    fn free_record(&mut self, v: u32, tag: u32) {
         if self.free.len() < self.free.capacity() {
-            self.free.push(slot - 1);
+            self.free.push(tag - 1);
         } else {
-            grow_and_push(&mut self.free, slot - 1);
+            grow_and_push(&mut self.free, tag - 1);
         }
-        self.g.set_slot(v, 0);
+        self.g.set_tag(v, 0);
+        self.open_count -= 1;
     }
 
-    /// Sets rhs(v) = r (`v` at `(cv, rv)`): records it or frees its record.
-    #[inline(always)]
+    /// Sets rhs(v) = r (`v` at `(cv, rv)`): the cell becomes consistent, fresh or recorded.
     pub(super) fn set_rhs(&mut self, v: u32, cv: u32, rv: u32, r: M) {
         self.stats.vertex_updates += 1;
-        let (gv, slot) = self.g.get_both(v);
-        self.maybe_under |= gv < r;
-        if r == gv {
-            if slot != 0 {
-                self.free_record(v, slot);
+        let (val, tag) = self.g.get_both(v);
+        let g = if tag == FRESH { M::INF } else { val };
+        if r == g {
+            match tag {
+                0 => {}
+                FRESH => {
+                    self.g.set_both(v, M::INF, 0);
+                    self.open_count -= 1;
+                }
+                _ => self.free_record(v, tag),
             }
+        } else if g == M::INF {
+            // rhs finite (it differs from g): fresh. (A recorded cell has a finite g.)
+            if tag == FRESH && val == r {
+                return;
+            }
+            self.open_count += usize::from(tag == 0);
+            self.g.set_both(v, r, FRESH);
+            let key = self.key_at(cv, rv, M::INF, r);
+            self.open.push(key, v);
+            self.stats.heap_pushes += 1;
         } else {
-            let key = self.key_at(cv, rv, gv, r);
-            self.set_record(v, slot, r, key);
+            let key = self.key_at(cv, rv, g, r);
+            self.set_record(v, tag, r, key);
         }
     }
 
-    /// min over successors s' of c(v, s') + g(s'), `v` at `(cv, rv)`.
-    pub(super) fn compute_rhs(&mut self, v: u32, cv: u32, rv: u32) -> M {
+    /// min over successors s' of c(v, s') + g(s').
+    pub(super) fn compute_rhs(&self, v: u32) -> M {
         let table = M::table(&self.costs);
         let mut best = M::INF;
-        let mut mask = self.moves.get(&self.costs, v, cv, rv);
+        let mut mask = self.costs.moves(v as usize);
         while mask != 0 {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
@@ -251,23 +316,35 @@ impl<M: Metric> Core<M> {
         }
         if self.km > M::KM_REKEY {
             self.km = M::ZERO;
-            self.stale_keys = false;
             self.rebuild_open_list();
         }
     }
 
     /// One open-list entry per inconsistent vertex, with its key for the current start and km.
+    /// Every inconsistent vertex has at least one entry, so the cells of the old entries are all
+    /// there is to look at.
     fn rebuild_open_list(&mut self) {
-        self.open.clear();
-        for i in 0..self.records.len() {
-            let rec = self.records[i];
-            if rec.cell != u32::MAX {
-                let (c, r) = self.div.coords(rec.cell);
-                let key = self.key_at(c, r, self.g.get(rec.cell), rec.rhs);
-                self.records[i].key = key;
-                self.open.push(key, rec.cell);
+        let mut cells = Vec::with_capacity(self.open.len());
+        self.open.drain_cells(&mut cells);
+        cells.sort_unstable();
+        cells.dedup();
+        for v in cells {
+            let (val, tag) = self.g.get_both(v);
+            if tag == 0 {
+                continue;
             }
+            let (c, r) = self.div.coords(v);
+            let key = if tag == FRESH {
+                self.key_at(c, r, M::INF, val)
+            } else {
+                let i = tag as usize - 1;
+                let key = self.key_at(c, r, val, self.records[i].rhs);
+                self.records[i].key = key;
+                key
+            };
+            self.open.push(key, v);
         }
+        self.stale_keys = false;
     }
 }
 
