@@ -26,6 +26,15 @@ pub(crate) trait Queue<K>: Clone + Debug {
     fn peek(&mut self) -> Option<(K, u32)>;
     /// Removes the entry [`Queue::peek`] gave.
     fn pop(&mut self);
+    /// Removes and returns the smallest entry (the one [`Queue::peek`] gives).
+    #[inline(always)]
+    fn pop_min(&mut self) -> Option<(K, u32)> {
+        let top = self.peek();
+        if top.is_some() {
+            self.pop();
+        }
+        top
+    }
     /// Removes everything.
     fn clear(&mut self);
     /// Removes everything, appending the cell of every entry to `cells` (in no given order).
@@ -87,6 +96,31 @@ impl RadixQueue {
             grow_and_push(v, Item { key, cell });
         }
         self.filled |= 1 << b;
+    }
+
+    /// Makes bucket 0 hold the smallest keys (re-basing first if keys below `last` came in);
+    /// false if the queue is empty.
+    #[inline(always)]
+    fn fill_lowest(&mut self) -> bool {
+        if !self.below.is_empty() {
+            self.rebase();
+        }
+        if self.filled & 1 == 0 {
+            if self.filled == 0 {
+                return false;
+            }
+            // `filled` is not 0: below 64 (the mask drops the bounds check).
+            let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
+            let mut moving = std::mem::take(&mut self.buckets[b]);
+            self.filled &= !(1 << b);
+            self.last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
+            for &e in &moving {
+                self.put(e.key, e.cell);
+            }
+            moving.clear();
+            self.buckets[b] = moving;
+        }
+        true
     }
 
     /// Takes `last` down to the smallest key below it, `m`. With `D` the highest bit in which `m`
@@ -177,25 +211,22 @@ impl Queue<u64> for RadixQueue {
 
     #[inline(always)]
     fn peek(&mut self) -> Option<(u64, u32)> {
-        if !self.below.is_empty() {
-            self.rebase();
-        }
-        if self.filled & 1 == 0 {
-            if self.filled == 0 {
-                return None;
-            }
-            // `filled` is not 0: below 64 (the mask drops the bounds check).
-            let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
-            let mut moving = std::mem::take(&mut self.buckets[b]);
-            self.filled &= !(1 << b);
-            self.last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
-            for &e in &moving {
-                self.put(e.key, e.cell);
-            }
-            moving.clear();
-            self.buckets[b] = moving;
+        if !self.fill_lowest() {
+            return None;
         }
         self.buckets[0].last().map(|e| (e.key, e.cell))
+    }
+
+    #[inline(always)]
+    fn pop_min(&mut self) -> Option<(u64, u32)> {
+        if !self.fill_lowest() {
+            return None;
+        }
+        let e = self.buckets[0].pop()?;
+        if self.buckets[0].is_empty() {
+            self.filled &= !1;
+        }
+        Some((e.key, e.cell))
     }
 
     #[inline(always)]

@@ -46,6 +46,12 @@ pub(crate) struct Core<M: Metric> {
     /// start and `km`); until then a popped key is always fresh and is not recomputed, and every
     /// inconsistent vertex has an entry with its exact key.
     pub stale_keys: bool,
+    /// Whether the first entry of a fresh cell to come up is its newest, with its current key
+    /// (true from a new planner or a rebuilt open list until a cell changes or an underconsistent
+    /// vertex is expanded: until then a fresh cell only ever gets lower values, and a cell that
+    /// was expanded never becomes fresh again). While it holds and the keys are not stale, a
+    /// fresh cell's key is not recomputed when it comes up.
+    pub exact_fresh: bool,
     pub stats: PlanStats,
 }
 
@@ -71,6 +77,7 @@ impl<M: Metric> Core<M> {
             found: false,
             pending: true,
             stale_keys: false,
+            exact_fresh: true,
             stats: PlanStats::default(),
         };
         p.init(start, goal);
@@ -96,6 +103,7 @@ impl<M: Metric> Core<M> {
         self.found = false;
         self.pending = true;
         self.stale_keys = false;
+        self.exact_fresh = true;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let (c, r) = self.div.coords(goal);
         self.set_rhs(goal, c, r, M::ZERO);
@@ -147,6 +155,7 @@ impl<M: Metric> Core<M> {
         affected.sort_unstable();
         affected.dedup();
         self.pending = true;
+        self.exact_fresh = false;
         self.sync_km();
         for v in affected {
             if v != self.goal {

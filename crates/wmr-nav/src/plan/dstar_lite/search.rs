@@ -47,48 +47,56 @@ impl<M: Metric> Core<M> {
             self.rebuild_open_list();
         }
         let start = self.start;
-        while let Some((key, u)) = self.open.peek() {
+        let mut tally = Tally::default();
+        // The start's key when consistent: g(start) only changes when the start is expanded.
+        let mut start_key = M::start_key(self.g.get(start), self.km);
+        while let Some((key, u)) = self.open.pop_min() {
             // The key test first: it fails on almost every pop (in a first plan g(start) is
             // infinite until the start is expanded), and then rhs(start) is not looked up.
-            let gs = self.g.get(start);
-            if key >= M::start_key(gs, self.km) && gs == self.rhs(start) {
+            if key >= start_key && self.g.get(start) == self.rhs(start) {
+                self.open.push(key, u);
                 break;
             }
-            self.open.pop();
             let (val, tag) = self.g.get_both(u);
             if tag == 0 {
                 continue;
             }
             let (cu, ru) = self.div.coords(u);
             if tag == FRESH {
-                let current = self.key_at(cu, ru, M::INF, val);
-                if key < current {
-                    // Without a move since the keys were computed, an entry of an older, lower
-                    // value, while the entry with the current key is still in the list; after
-                    // one, an old key, a lower bound of the current one, which goes in instead.
-                    if self.stale_keys {
-                        self.open.push(current, u);
-                        self.stats.heap_pushes += 1;
+                if !self.exact_fresh || self.stale_keys {
+                    let current = self.key_at(cu, ru, M::INF, val);
+                    if key < current {
+                        // Without a move since the keys were computed, an entry of an older,
+                        // lower value, while the entry with the current key is still in the
+                        // list; after one, an old key, a lower bound of the current one, which
+                        // goes in instead.
+                        if self.stale_keys {
+                            self.open.push(current, u);
+                            tally.pushes += 1;
+                        }
+                        continue;
                     }
-                    continue;
+                    // An entry above the current key cannot come up while the cell is fresh:
+                    // the cell's newest entry is not above it and comes first. (With `f64` keys
+                    // after a move, rounding can put the newest entry just above; it is acted
+                    // on, as a record's is.)
                 }
-                // An entry above the current key cannot come up while the cell is fresh: the
-                // cell's newest entry is not above it and comes first. (With `f64` keys after a
-                // move, rounding can put the newest entry just above; it is acted on, as a
-                // record's is.)
-                self.stats.heap_pops += 1;
-                self.stats.expansions += 1;
+                tally.pops += 1;
+                tally.expansions += 1;
                 // Overconsistent: g becomes rhs, and the value already holds it.
                 self.g.set_tag(u, 0);
                 self.open_count -= 1;
-                self.expand_overconsistent(u, cu, ru, val);
+                self.expand_overconsistent(u, cu, ru, val, &mut tally);
+                if u == start {
+                    start_key = M::start_key(val, self.km);
+                }
                 continue;
             }
             let rec = self.records[tag as usize - 1];
             if rec.key != key {
                 continue;
             }
-            self.stats.heap_pops += 1;
+            tally.pops += 1;
             // A key computed with the current start and km equals the fresh one exactly (g only
             // changes when a vertex is expanded), so it is recomputed only after a move; an old
             // key is a lower bound of the fresh one.
@@ -97,19 +105,27 @@ impl<M: Metric> Core<M> {
                 if key < fresh {
                     self.records[tag as usize - 1].key = fresh;
                     self.open.push(fresh, u);
-                    self.stats.heap_pushes += 1;
+                    tally.pushes += 1;
                     continue;
                 }
             }
-            self.stats.expansions += 1;
+            tally.expansions += 1;
             if val > rec.rhs {
                 self.g.set(u, rec.rhs);
                 self.free_record(u, tag);
-                self.expand_overconsistent(u, cu, ru, rec.rhs);
+                self.expand_overconsistent(u, cu, ru, rec.rhs, &mut tally);
             } else {
+                self.exact_fresh = false;
                 self.expand_underconsistent(u, tag, cu, ru, val, rec.rhs);
             }
+            if u == start {
+                start_key = M::start_key(self.g.get(start), self.km);
+            }
         }
+        self.stats.expansions += tally.expansions;
+        self.stats.heap_pops += tally.pops;
+        self.stats.heap_pushes += tally.pushes;
+        self.stats.vertex_updates += tally.updates;
         let gs = self.g.get(start);
         self.found = gs < M::INF && gs == self.rhs(start);
         self.finish(t0);
@@ -125,7 +141,7 @@ impl<M: Metric> Core<M> {
     /// `u`'s goal distance is now known and set (`gnew`): lower the rhs of its predecessors (the
     /// graph is undirected; entering `u` costs the step plus its penalty).
     #[inline(always)]
-    fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: M) {
+    fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: M, tally: &mut Tally) {
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
         let mut mask = self.costs.moves(u as usize);
         while mask != 0 {
@@ -144,7 +160,7 @@ impl<M: Metric> Core<M> {
                 if cand >= val {
                     continue;
                 }
-                self.stats.vertex_updates += 1;
+                tally.updates += 1;
                 let (cs, rs) = neighbour_coords(cu, ru, k);
                 if tag == FRESH || val == M::INF {
                     // g stays infinite, rhs becomes cand: fresh.
@@ -152,7 +168,7 @@ impl<M: Metric> Core<M> {
                     self.g.set_both(s, cand, FRESH);
                     let key = self.key_at(cs, rs, M::INF, cand);
                     self.open.push(key, s);
-                    self.stats.heap_pushes += 1;
+                    tally.pushes += 1;
                 } else {
                     // Consistent at a finite g above cand: overconsistent, with a record.
                     let key = self.key_at(cs, rs, val, cand);
@@ -162,7 +178,7 @@ impl<M: Metric> Core<M> {
             }
             let rhs_s = self.records[tag as usize - 1].rhs;
             if cand < rhs_s {
-                self.stats.vertex_updates += 1;
+                tally.updates += 1;
                 if cand == val {
                     self.free_record(s, tag);
                 } else {
@@ -326,6 +342,7 @@ impl<M: Metric> Core<M> {
     fn rebuild_open_list(&mut self) {
         let mut cells = Vec::with_capacity(self.open.len());
         self.open.drain_cells(&mut cells);
+        self.exact_fresh = true;
         cells.sort_unstable();
         cells.dedup();
         for v in cells {
@@ -346,6 +363,16 @@ impl<M: Metric> Core<M> {
         }
         self.stale_keys = false;
     }
+}
+
+/// Counts of one compute, added to the planner's statistics at its end (kept in registers, not
+/// in the planner, while the search runs).
+#[derive(Default)]
+struct Tally {
+    expansions: u64,
+    pops: u64,
+    pushes: u64,
+    updates: u64,
 }
 
 /// Records (and free-record indices) a planner gets room for at once: doubling from the standard
