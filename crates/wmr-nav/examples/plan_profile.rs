@@ -44,6 +44,7 @@ fn main() {
     };
     let (mut t_new, mut t_compute, mut t_cost, mut exp, mut sum) = (0.0, 0.0, 0.0, 0u64, 0.0);
     let (mut a_fwd, mut a_bwd) = (0u64, 0u64);
+    let (mut pushes, mut pops, mut updates) = (0u64, 0u64, 0u64);
     for &(s, g) in &pairs {
         let c = costs.clone();
         let t = Instant::now();
@@ -59,6 +60,9 @@ fn main() {
             sum += cost;
         }
         exp += p.stats().expansions;
+        pushes += p.stats().heap_pushes;
+        pops += p.stats().heap_pops;
+        updates += p.stats().vertex_updates;
         if std::env::var_os("PLAN_PROFILE_ASTAR").is_some() {
             a_fwd += wmr_nav::plan::astar(&costs, s, g).unwrap().expansions;
             a_bwd += wmr_nav::plan::astar(&costs, g, s).unwrap().expansions;
@@ -74,5 +78,12 @@ fn main() {
         t_compute * 1e3,
         t_compute * 1e9 / exp.max(1) as f64,
         t_cost * 1e3
+    );
+    let per = |x: u64| x as f64 / exp.max(1) as f64;
+    println!(
+        "per expansion: {:.2} open-list pushes, {:.2} pops acted on, {:.2} vertex updates",
+        per(pushes),
+        per(pops),
+        per(updates)
     );
 }

@@ -58,6 +58,20 @@ impl<M: Metric> GValues<M> {
         (M::from_bits(g_bits(c) ^ M::INF.to_bits()), c[2])
     }
 
+    /// Values and tags of the eight neighbours of cell `i`, in the order of
+    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide:
+    /// three reads of three cells, one per row, so three bounds checks instead of eight.
+    #[inline(always)]
+    pub(crate) fn around(&self, i: u32, w: u32) -> ([M; 8], [u32; 8]) {
+        let row = |a: u32| -> &[Cell; 3] {
+            self.stored[a as usize..][..3].try_into().expect("a slice of three")
+        };
+        let (n, m, s) = (row(i - w - 1), row(i - 1), row(i + w - 1));
+        // E, S, W, N, SE, SW, NW, NE.
+        let cells = [&m[2], &s[1], &m[0], &n[1], &s[2], &s[0], &n[0], &n[2]];
+        (cells.map(|c| M::from_bits(g_bits(c) ^ M::INF.to_bits())), cells.map(|c| c[2]))
+    }
+
     /// g value of cell `i`, `None` off the table.
     pub(crate) fn try_get(&self, i: usize) -> Option<M> {
         (i < self.stored.len()).then(|| self.get(i as u32))

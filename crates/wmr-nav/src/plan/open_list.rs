@@ -77,13 +77,20 @@ pub(crate) struct RadixQueue {
     below: Vec<Item>,
 }
 
+/// The bucket of `key` when the last minimum is `last`: the number of bits up to the highest in
+/// which they differ.
+#[inline(always)]
+fn bucket_of(key: u64, last: u64) -> usize {
+    debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
+    // Below 64 since both keys are below `2^63` (the mask only lets the compiler drop the bounds
+    // check of the bucket's index).
+    (64 - (key ^ last).leading_zeros()) as usize & (BUCKETS - 1)
+}
+
 impl RadixQueue {
     #[inline(always)]
     fn bucket(&self, key: u64) -> usize {
-        debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
-        // Below 64 since both keys are below `2^63` (the mask only lets the compiler drop the
-        // bounds check of the bucket's index).
-        (64 - (key ^ self.last).leading_zeros()) as usize & (BUCKETS - 1)
+        bucket_of(key, self.last)
     }
 
     #[inline(always)]
@@ -93,7 +100,7 @@ impl RadixQueue {
         if v.len() < v.capacity() {
             v.push(Item { key, cell });
         } else {
-            grow_and_push(v, Item { key, cell });
+            grow_and_push(v, key, cell);
         }
         self.filled |= 1 << b;
     }
@@ -112,11 +119,22 @@ impl RadixQueue {
             // `filled` is not 0: below 64 (the mask drops the bounds check).
             let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
             let mut moving = std::mem::take(&mut self.buckets[b]);
-            self.filled &= !(1 << b);
-            self.last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
+            let last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
+            self.last = last;
+            // `last` and the bit set in locals: the loop's only stores are the entries and the
+            // buckets' lengths.
+            let mut filled = self.filled & !(1 << b);
             for &e in &moving {
-                self.put(e.key, e.cell);
+                let nb = bucket_of(e.key, last);
+                let v = &mut self.buckets[nb];
+                if v.len() < v.capacity() {
+                    v.push(e);
+                } else {
+                    grow_and_push(v, e.key, e.cell);
+                }
+                filled |= 1 << nb;
             }
+            self.filled = filled;
             moving.clear();
             self.buckets[b] = moving;
         }
@@ -182,12 +200,12 @@ impl RadixQueue {
 /// reallocations per bucket, which on short searches is a good part of the time.
 const FIRST_BUCKET_CAPACITY: usize = 64;
 
-/// Doubles a full bucket's capacity (at least [`FIRST_BUCKET_CAPACITY`]) and appends `e`.
+/// Doubles a full bucket's capacity (at least [`FIRST_BUCKET_CAPACITY`]) and appends the entry.
 #[cold]
 #[inline(never)]
-fn grow_and_push(v: &mut Vec<Item>, e: Item) {
+fn grow_and_push(v: &mut Vec<Item>, key: u64, cell: u32) {
     v.reserve_exact(v.capacity().max(FIRST_BUCKET_CAPACITY));
-    v.push(e);
+    v.push(Item { key, cell });
 }
 
 impl Queue<u64> for RadixQueue {

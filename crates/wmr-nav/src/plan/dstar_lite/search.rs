@@ -140,52 +140,93 @@ impl<M: Metric> Core<M> {
 
     /// `u`'s goal distance is now known and set (`gnew`): lower the rhs of its predecessors (the
     /// graph is undirected; entering `u` costs the step plus its penalty).
+    ///
+    /// Inside the map's border, the eight neighbours are read at once and tested without a
+    /// branch (a neighbour already expanded, the common case, is rejected by one comparison
+    /// that no longer needs predicting); only the ones to lower, and cells with records, are
+    /// then visited, in the order of the moves, as on the border.
     #[inline(always)]
     fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: M, tally: &mut Tally) {
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mut mask = self.costs.moves(u as usize);
+        let mask = self.costs.moves(u as usize);
+        let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
+        if cu.wrapping_sub(1) < w.wrapping_sub(2) && ru.wrapping_sub(1) < h.wrapping_sub(2) {
+            let (vals, tags) = self.g.around(u, w);
+            let (mut lower, mut recorded) = (0u8, 0u8);
+            for k in 0..8 {
+                // Added in the order of `compute_rhs` and of the test of
+                // `expand_underconsistent` (with `f64` costs the sums must be equal to the bit).
+                let cand = M::STEP[k].add(c_in).add(gnew);
+                let plain = rhs_is_value(tags[k]);
+                lower |= u8::from(plain & (cand < vals[k])) << k;
+                recorded |= u8::from(!plain) << k;
+            }
+            let mut todo = (lower | recorded) & mask;
+            while todo != 0 {
+                let k = todo.trailing_zeros() as usize;
+                todo &= todo - 1;
+                let cand = M::STEP[k].add(c_in).add(gnew);
+                self.relax(u, cu, ru, k, cand, vals[k], tags[k], tally);
+            }
+            return;
+        }
+        let mut mask = mask;
         while mask != 0 {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
-            // No test for the goal: its rhs is always 0 and a candidate at least 1, so it is
-            // never lowered here.
-            let s = u.wrapping_add(self.off[k]);
-            // Added in the order of `compute_rhs` and of the test of `expand_underconsistent`
-            // (with `f64` costs the sums must be equal to the bit).
             let cand = M::STEP[k].add(c_in).add(gnew);
-            let (val, tag) = self.g.get_both(s);
-            if rhs_is_value(tag) {
-                // Consistent or fresh: rhs is the value. The common case of a first plan is a
-                // neighbour already expanded, which this one test leaves.
-                if cand >= val {
-                    continue;
-                }
-                tally.updates += 1;
-                let (cs, rs) = neighbour_coords(cu, ru, k);
-                if tag == FRESH || val == M::INF {
-                    // g stays infinite, rhs becomes cand: fresh.
-                    self.open_count += usize::from(tag == 0);
-                    self.g.set_both(s, cand, FRESH);
-                    let key = self.key_at(cs, rs, M::INF, cand);
-                    self.open.push(key, s);
-                    tally.pushes += 1;
-                } else {
-                    // Consistent at a finite g above cand: overconsistent, with a record.
-                    let key = self.key_at(cs, rs, val, cand);
-                    self.set_record(s, 0, cand, key);
-                }
+            let (val, tag) = self.g.get_both(u.wrapping_add(self.off[k]));
+            if rhs_is_value(tag) && cand >= val {
                 continue;
             }
-            let rhs_s = self.records[tag as usize - 1].rhs;
-            if cand < rhs_s {
-                tally.updates += 1;
-                if cand == val {
-                    self.free_record(s, tag);
-                } else {
-                    let (cs, rs) = neighbour_coords(cu, ru, k);
-                    let key = self.key_at(cs, rs, val, cand);
-                    self.set_record(s, tag, cand, key);
-                }
+            self.relax(u, cu, ru, k, cand, val, tag, tally);
+        }
+    }
+
+    /// The neighbour of `u` (at `(cu, ru)`) by move `k`, with value `val` and tag `tag`, may get
+    /// the lower rhs `cand`: below its value if consistent or fresh (tested by the caller), or
+    /// to be tested against its record. No test for the goal: its rhs is always 0 and a
+    /// candidate at least 1, so it is never lowered here.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn relax(
+        &mut self,
+        u: u32,
+        cu: u32,
+        ru: u32,
+        k: usize,
+        cand: M,
+        val: M,
+        tag: u32,
+        tally: &mut Tally,
+    ) {
+        let s = u.wrapping_add(self.off[k]);
+        if rhs_is_value(tag) {
+            tally.updates += 1;
+            let (cs, rs) = neighbour_coords(cu, ru, k);
+            if tag == FRESH || val == M::INF {
+                // g stays infinite, rhs becomes cand: fresh.
+                self.open_count += usize::from(tag == 0);
+                self.g.set_both(s, cand, FRESH);
+                let key = self.key_at(cs, rs, M::INF, cand);
+                self.open.push(key, s);
+                tally.pushes += 1;
+            } else {
+                // Consistent at a finite g above cand: overconsistent, with a record.
+                let key = self.key_at(cs, rs, val, cand);
+                self.set_record(s, 0, cand, key);
+            }
+            return;
+        }
+        let rhs_s = self.records[tag as usize - 1].rhs;
+        if cand < rhs_s {
+            tally.updates += 1;
+            if cand == val {
+                self.free_record(s, tag);
+            } else {
+                let (cs, rs) = neighbour_coords(cu, ru, k);
+                let key = self.key_at(cs, rs, val, cand);
+                self.set_record(s, tag, cand, key);
             }
         }
     }
