@@ -48,10 +48,11 @@
 //!   with the start's key that rounding turned into a near-tie is still expanded; expanding a
 //!   vertex early is always safe.
 //! - **Lazy deletion.** A vertex whose key changes gets a new open-list entry; the old one stays
-//!   and is skipped when it comes to the top (its cell is consistent, or its record holds a
-//!   different key). No entry is moved or removed in the middle of the list. When stale entries
+//!   and is skipped when it comes to the top (its cell is consistent, or it is not the cell's
+//!   newest entry). No entry is moved or removed in the middle of the list. When stale entries
 //!   outnumber the inconsistent vertices (by two to one, plus 4096), the list is rebuilt from
-//!   the records at the start of a compute, which bounds its size across long missions.
+//!   its own entries (every inconsistent vertex has one) at the start of a compute, which bounds
+//!   its size across long missions.
 //! - **km drift.** `km` is only advanced when the planner has work to do after a move, by the
 //!   octile distance from the last synchronised start, and when it passes [`KM_REKEY`] every key in
 //!   the open list is recomputed with `km = 0` (O(open list)). So `km` stays small (and, in
@@ -61,25 +62,27 @@
 //!
 //! # Data layout (where the time goes)
 //!
-//! The state is kept as structure-of-arrays over `u32` cell indices, each table allocated as
-//! zeroed memory so that building a planner writes nothing and a search touches only the cells it
-//! reaches: `g` (8 bytes, stored XOR the bits of infinity) and the index of the cell's record (4
-//! bytes, plus one; 0 for a consistent cell) side by side in one 12-byte entry (one cache line and
-//! one bounds check for the neighbour test), the byte of allowed moves (1 byte, computed on
-//! first use; the corner rule, lethal cells and the map's border folded in) and the cost map's
-//! level (1 byte). An inconsistent vertex has a record (its rhs and the key of its newest entry),
-//! kept in a table reused through a free list. An expansion finds the popped cell's coordinates
-//! once (a multiplication, not a division), walks the set bits of its move byte, and reaches each
-//! neighbour by a fixed index offset, with its coordinates (for the heuristic) from the move's
+//! The state is one table of 8-byte words over `u32` cell indices, allocated as zeroed memory so
+//! that building a planner writes nothing and a search touches only the cells it reaches (see
+//! `plan::g_values`). A word is a consistent cell's g (= rhs), or a *fresh* cell's rhs with a
+//! flag (g infinite: the frontier, the only inconsistent kind a first plan makes), or the index
+//! of a record holding g, rhs and the key (a cell whose g is finite and wrong, after a change),
+//! kept in a table reused through a free list. The cost map keeps, beside each cell's level,
+//! its byte of allowed moves (the corner rule, lethal cells and the map's border folded in,
+//! updated with the levels). An expansion finds the popped cell's coordinates once (a
+//! multiplication, not a division); inside the border it reads the eight neighbours' words as
+//! three rows of three and tests them all without a branch (one integer comparison each rejects
+//! a neighbour that cannot be lowered, whatever its kind), then visits only the ones to lower,
+//! reached by a fixed index offset, with their coordinates (for the heuristic) from the move's
 //! step: no bounds check, corner check or division per neighbour. A new or changed key is one
 //! append to a bucket of the radix heap.
 //!
 //! # Memory
 //!
-//! Per cell: `g` and the record index (12 bytes), the move byte (1 byte) and the cost
-//! level (1 byte) = 14 bytes; rhs values live only in the records (24 bytes each with fixed-point
-//! costs), since a consistent vertex's rhs equals its g, and the open list holds 12 bytes per
-//! entry.
+//! Per cell: the word (8 bytes), and in the cost map the level and the move byte (2 bytes) =
+//! 10 bytes; rhs values of consistent cells are their g, fresh cells keep theirs in the word,
+//! and only recorded cells (24 bytes a record with fixed-point costs) need more. The open list
+//! holds 12 bytes per entry.
 //!
 //! # References
 //!
@@ -145,8 +148,8 @@ macro_rules! with_core {
 impl DStarLite {
     /// A planner from `start` to `goal` on `costs` (moved in; see [`DStarLite::costs`]). No search
     /// is done until [`DStarLite::compute`]. A blocked start or goal is allowed: there is simply
-    /// no path until it is freed. Construction allocates the per-cell tables as zeroed memory and
-    /// writes none of them: its cost does not grow with the map (beyond the allocation).
+    /// no path until it is freed. Construction allocates the per-cell table as zeroed memory and
+    /// writes none of it: its cost does not grow with the map (beyond the allocation).
     ///
     /// # Errors
     /// [`PlanError::OffMap`] if `start` or `goal` is not a cell of the map,
@@ -219,7 +222,7 @@ impl DStarLite {
     /// Current g value of a cell (its estimated cost to the goal, cell lengths; infinite if
     /// unknown or unreachable), or `None` off the map.
     pub fn g(&self, cell: usize) -> Option<f64> {
-        with_core!(&self.inner, p => p.g.try_get(cell).map(Metric::to_f64))
+        with_core!(&self.inner, p => p.try_g(cell).map(Metric::to_f64))
     }
 
     /// Number of vertices in the open list (the inconsistent ones).

@@ -1,14 +1,22 @@
-//! The per-cell state of D* Lite in one table, 12 bytes a cell: a value (`u64` fixed point or
-//! `f64`, see [`super::metric`]) and a tag, side by side, so that the neighbour test of an
-//! expansion reads one cache line and does one bounds check. The tag says what the value is:
+//! The per-cell state of D* Lite in one table of 8-byte words, so that the neighbour test of an
+//! expansion reads three rows of three words, and a cache line holds eight cells. A word says
+//! what the cell is (with `v` a value, `u64` fixed point or `f64`, see [`super::metric`]: both
+//! are non-negative, so their bit patterns order as integers):
 //!
-//! - `0`: the cell is consistent, g = rhs = the value;
-//! - [`FRESH`]: g is infinite and rhs is the value (finite): the frontier of a search, the one
-//!   kind of inconsistent cell a first plan makes, needs no other storage;
-//! - any other: g is the value (finite) and the tag is the index plus one of the record that
-//!   holds rhs and the key (a cell whose g is known but no longer right, after a change).
+//! - the bits of `v`: the cell is consistent, g = rhs = `v`;
+//! - the bits of `v` with the top bit set ([`FRESH`]): g is infinite and rhs is `v` (finite):
+//!   the frontier of a search, the one kind of inconsistent cell a first plan makes;
+//! - the bits of infinity plus a record's index plus one (a NaN for `f64`, a value above
+//!   infinity for fixed point: no value has these bits): g is finite and rhs differs from it,
+//!   both kept in the record with the key (a cell whose g is known but no longer right, after
+//!   a change of the map).
 //!
-//! The value is stored XOR the bits of infinity, so zeroed memory means "consistent at
+//! Every finite value is below the bits of every word other than a consistent cell's with a
+//! value not above it, so one integer comparison of a candidate rhs with a word (its top bit
+//! cleared) rejects a neighbour that cannot be lowered, whatever its kind, without a branch;
+//! [`GValues::get_both`] then tells them apart.
+//!
+//! The words are stored XOR the bits of infinity, so zeroed memory means "consistent at
 //! infinity": a new planner's table is a zeroed allocation, which the system hands out as
 //! untouched pages, and only the cells a search reaches are ever written; building a planner on
 //! a large map costs no pass over it.
@@ -16,98 +24,95 @@
 use super::metric::Metric;
 use std::marker::PhantomData;
 
-/// The tag of a cell whose g is infinite and whose rhs is its value.
+/// The tag [`GValues::get_both`] gives a cell whose g is infinite and whose rhs is its value
+/// (other tags: 0 for a consistent cell, a record's index plus one).
 pub(crate) const FRESH: u32 = u32::MAX;
 
-/// One cell, 12 bytes: the low and high halves of the value's bits XOR those of infinity, and the
-/// tag. An array of integers, so that `vec![[0; 3]; n]` is a zeroed allocation (a
-/// struct would be written cell by cell).
-type Cell = [u32; 3];
+/// The top bit of a fresh cell's word.
+const FRESH_BIT: u64 = 1 << 63;
 
-#[inline(always)]
-fn g_bits(c: &Cell) -> u64 {
-    u64::from(c[0]) | u64::from(c[1]) << 32
-}
-
-/// Value and tag per cell, infinite and 0 (consistent) until set.
+/// Value and tag per cell, consistent at infinity until set.
 #[derive(Debug, Clone)]
 pub(crate) struct GValues<M> {
-    stored: Vec<Cell>,
+    stored: Vec<u64>,
     metric: PhantomData<M>,
 }
 
 impl<M: Metric> GValues<M> {
     /// `n` cells, all consistent at infinity.
     pub(crate) fn new(n: usize) -> Self {
-        Self { stored: vec![[0; 3]; n], metric: PhantomData }
+        Self { stored: vec![0; n], metric: PhantomData }
     }
 
-    /// g value of cell `i`.
+    /// The word of cell `i`.
     #[inline(always)]
-    pub(crate) fn get(&self, i: u32) -> M {
-        match self.get_both(i) {
-            (_, FRESH) => M::INF,
-            (v, _) => v,
-        }
+    fn word(&self, i: u32) -> u64 {
+        self.stored[i as usize] ^ M::INF.to_bits()
     }
 
-    /// Value and tag of cell `i`.
+    /// Value and tag of cell `i` (for a recorded cell the value is meaningless: see its record).
     #[inline(always)]
     pub(crate) fn get_both(&self, i: u32) -> (M, u32) {
-        let c = &self.stored[i as usize];
-        (M::from_bits(g_bits(c) ^ M::INF.to_bits()), c[2])
+        decode(self.word(i))
     }
 
-    /// Values and tags of the eight neighbours of cell `i`, in the order of
-    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide:
-    /// three reads of three cells, one per row, so three bounds checks instead of eight.
+    /// Sets cell `i` to value `v` with tag `tag` (for a record's tag, `v` is not stored).
     #[inline(always)]
-    pub(crate) fn around(&self, i: u32, w: u32) -> ([M; 8], [u32; 8]) {
-        let row = |a: u32| -> &[Cell; 3] {
+    pub(crate) fn set_both(&mut self, i: u32, v: M, tag: u32) {
+        let w = match tag {
+            0 => v.to_bits(),
+            FRESH => v.to_bits() | FRESH_BIT,
+            t => M::INF.to_bits() + u64::from(t),
+        };
+        self.stored[i as usize] = w ^ M::INF.to_bits();
+    }
+
+    /// The words of the eight neighbours of cell `i`, in the order of
+    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide:
+    /// three reads of three words, one per row, so three bounds checks instead of eight.
+    #[inline(always)]
+    pub(crate) fn around(&self, i: u32, w: u32) -> [u64; 8] {
+        let row = |a: u32| -> &[u64; 3] {
             self.stored[a as usize..][..3].try_into().expect("a slice of three")
         };
         let (n, m, s) = (row(i - w - 1), row(i - 1), row(i + w - 1));
         // E, S, W, N, SE, SW, NW, NE.
-        let cells = [&m[2], &s[1], &m[0], &n[1], &s[2], &s[0], &n[0], &n[2]];
-        (cells.map(|c| M::from_bits(g_bits(c) ^ M::INF.to_bits())), cells.map(|c| c[2]))
+        [m[2], s[1], m[0], n[1], s[2], s[0], n[0], n[2]].map(|x| x ^ M::INF.to_bits())
     }
 
-    /// g value of cell `i`, `None` off the table.
-    pub(crate) fn try_get(&self, i: usize) -> Option<M> {
-        (i < self.stored.len()).then(|| self.get(i as u32))
-    }
-
-    /// Sets the value and the tag of cell `i`.
-    #[inline(always)]
-    pub(crate) fn set_both(&mut self, i: u32, v: M, tag: u32) {
-        let b = v.to_bits() ^ M::INF.to_bits();
-        self.stored[i as usize] = [b as u32, (b >> 32) as u32, tag];
-    }
-
-    /// Sets the value of cell `i`.
-    #[inline(always)]
-    pub(crate) fn set(&mut self, i: u32, g: M) {
-        let b = g.to_bits() ^ M::INF.to_bits();
-        let c = &mut self.stored[i as usize];
-        c[0] = b as u32;
-        c[1] = (b >> 32) as u32;
-    }
-
-    /// Sets the tag of cell `i`.
-    #[inline(always)]
-    pub(crate) fn set_tag(&mut self, i: u32, slot: u32) {
-        self.stored[i as usize][2] = slot;
+    /// Number of cells.
+    pub(crate) fn len(&self) -> usize {
+        self.stored.len()
     }
 
     /// Every cell back to consistent at infinity (a fresh zeroed allocation).
     pub(crate) fn reset(&mut self) {
-        self.stored = vec![[0; 3]; self.stored.len()];
+        self.stored = vec![0; self.stored.len()];
     }
 
     /// Bytes held (capacity-based).
     pub(crate) fn heap_bytes(&self) -> usize {
-        self.stored.capacity() * std::mem::size_of::<Cell>()
+        self.stored.capacity() * std::mem::size_of::<u64>()
     }
+}
+
+/// Value and tag of a word (see [`GValues::get_both`]).
+#[inline(always)]
+pub(crate) fn decode<M: Metric>(w: u64) -> (M, u32) {
+    if w >= FRESH_BIT {
+        (M::from_bits(w ^ FRESH_BIT), FRESH)
+    } else if w > M::INF.to_bits() {
+        (M::INF, (w - M::INF.to_bits()) as u32)
+    } else {
+        (M::from_bits(w), 0)
+    }
+}
+
+/// Whether a candidate rhs `cand` (finite) may lower the cell of word `w`: true if it is below a
+/// consistent or fresh cell's value, and always for a recorded cell (whose record decides).
+#[inline(always)]
+pub(crate) fn may_lower<M: Metric>(w: u64, cand: M) -> bool {
+    cand.to_bits() < w & !FRESH_BIT
 }
 
 #[cfg(test)]
@@ -115,32 +120,53 @@ mod tests {
     use super::*;
     use crate::cost::fixed::FIXED_INF;
 
-    #[test]
-    fn starts_infinite_and_keeps_values() {
-        let mut g = GValues::<f64>::new(4);
-        assert!((0..4).all(|i| g.get(i) == f64::INFINITY && g.get_both(i).1 == 0));
-        for (i, v) in [(0, 0.0), (1, 1.5), (2, f64::INFINITY), (3, 1e300)] {
-            g.set(i, v);
-            g.set_tag(i, 7 * i + 1);
-            assert_eq!(g.get(i).to_bits(), v.to_bits());
+    fn check<M: Metric + std::fmt::Debug>(values: &[M]) {
+        let mut g = GValues::<M>::new(values.len() + 1);
+        assert!((0..g.len() as u32).all(|i| g.get_both(i) == (M::INF, 0)));
+        for (i, &v) in values.iter().enumerate() {
+            let i = i as u32;
+            g.set_both(i, v, 0);
+            assert_eq!(g.get_both(i), (v, 0));
+            if v != M::INF {
+                g.set_both(i, v, FRESH);
+                assert_eq!(g.get_both(i), (v, FRESH));
+            }
+            g.set_both(i, v, 7 * i + 1);
             assert_eq!(g.get_both(i).1, 7 * i + 1);
         }
-        // A fresh cell's g is infinite, whatever its value (its rhs).
-        g.set_both(1, 2.5, FRESH);
-        assert_eq!(g.get(1), f64::INFINITY);
-        assert_eq!(g.get_both(1), (2.5, FRESH));
-        assert_eq!(g.try_get(1), Some(f64::INFINITY));
-        g.set_both(1, 1.5, 0);
-        assert_eq!(g.try_get(1), Some(1.5));
-        assert_eq!(g.try_get(4), None);
+        g.set_both(0, M::INF, u32::MAX - 1);
+        assert_eq!(g.get_both(0).1, u32::MAX - 1);
         g.reset();
-        assert!((0..4).all(|i| g.get(i) == f64::INFINITY && g.get_both(i).1 == 0));
-        let mut g = GValues::<u64>::new(3);
-        assert!((0..3).all(|i| g.get(i) == FIXED_INF));
-        for (i, v) in [(0, 0), (1, 12345), (2, FIXED_INF)] {
-            g.set(i, v);
-            assert_eq!(g.get_both(i), (v, 0));
+        assert!((0..g.len() as u32).all(|i| g.get_both(i) == (M::INF, 0)));
+    }
+
+    #[test]
+    fn words_keep_values_and_tags() {
+        check::<f64>(&[0.0, 1.5, 1e300, f64::INFINITY, 2.0, 65536.25]);
+        check::<u64>(&[0, 12345, 1 << 32, FIXED_INF - 1, FIXED_INF]);
+    }
+
+    /// [`may_lower`] against the decoded word: below a consistent or fresh value, always for a
+    /// record.
+    #[test]
+    fn may_lower_agrees_with_the_decoded_word() {
+        fn check<M: Metric>(values: &[M], cands: &[M]) {
+            let mut g = GValues::<M>::new(1);
+            for &v in values {
+                for tag in [0, FRESH, 1, 99] {
+                    if tag == FRESH && v == M::INF {
+                        continue;
+                    }
+                    g.set_both(0, v, tag);
+                    let w = g.word(0);
+                    for &c in cands {
+                        let expect = if tag == 0 || tag == FRESH { c < v } else { true };
+                        assert_eq!(may_lower(w, c), expect);
+                    }
+                }
+            }
         }
-        assert_eq!(std::mem::size_of::<Cell>(), 12);
+        check::<f64>(&[0.0, 1.0, 2.5, 1e300, f64::INFINITY], &[0.0, 1.0, 2.0, 2.5, 1e301]);
+        check::<u64>(&[0, 5, 1 << 40, FIXED_INF], &[0, 4, 5, 6, (1 << 40) + 1, FIXED_INF - 1]);
     }
 }

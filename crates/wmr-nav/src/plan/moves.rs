@@ -31,9 +31,9 @@ mod tests {
             let off = offsets(w);
             for i in 0..w * h {
                 let (c, r) = m.coords(i);
-                for k in 0..8 {
+                for (k, &o) in off.iter().enumerate() {
                     if let Some(j) = m.neighbor(i, k) {
-                        assert_eq!((i as u32).wrapping_add(off[k]) as usize, j);
+                        assert_eq!((i as u32).wrapping_add(o) as usize, j);
                         let (nc, nr) = neighbour_coords(c as u32, r as u32, k);
                         assert_eq!(m.coords(j), (nc as usize, nr as usize));
                     }

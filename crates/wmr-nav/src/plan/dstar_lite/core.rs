@@ -2,17 +2,18 @@
 //! inconsistent vertices' records and the open list, and everything but the search itself.
 
 use crate::cost::{CostMap, MOVES};
-use crate::plan::g_values::GValues;
+use crate::plan::g_values::{GValues, FRESH};
 use crate::plan::metric::Metric;
 use crate::plan::moves;
 use crate::plan::open_list::Queue;
 use crate::plan::row_divider::RowDivider;
 use crate::plan::PlanStats;
 
-/// An inconsistent vertex whose g is finite: its rhs value and the key of its newest open-list
-/// entry (older entries of the cell, with other keys, are stale).
+/// An inconsistent vertex whose g is finite: its g and rhs values and the key of its newest
+/// open-list entry (older entries of the cell, with other keys, are stale).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Record<M: Metric> {
+    pub g: M,
     pub rhs: M,
     pub key: M::Key,
 }
@@ -21,8 +22,8 @@ pub(super) struct Record<M: Metric> {
 #[derive(Debug, Clone)]
 pub(crate) struct Core<M: Metric> {
     pub costs: CostMap,
-    /// Per cell: a value and a tag (see [`crate::plan::g_values`]): consistent, fresh (g
-    /// infinite, rhs the value) or g with a record's index plus one.
+    /// Per cell: a word (see [`crate::plan::g_values`]): consistent, fresh (g infinite, rhs the
+    /// value) or a record's index.
     pub g: GValues<M>,
     pub records: Vec<Record<M>>,
     /// Indices of free records.
@@ -114,6 +115,21 @@ impl<M: Metric> Core<M> {
         self.open_count
     }
 
+    /// g value of cell `v`.
+    #[inline(always)]
+    pub fn g_of(&self, v: u32) -> M {
+        match self.g.get_both(v) {
+            (val, 0) => val,
+            (_, FRESH) => M::INF,
+            (_, tag) => self.records[tag as usize - 1].g,
+        }
+    }
+
+    /// g value of cell `v`, `None` off the map.
+    pub fn try_g(&self, v: usize) -> Option<M> {
+        (v < self.g.len()).then(|| self.g_of(v as u32))
+    }
+
     /// Bytes held by the buffers.
     pub fn heap_bytes(&self) -> usize {
         std::mem::size_of::<Self>()
@@ -169,7 +185,7 @@ impl<M: Metric> Core<M> {
     /// The start's g value if a path is known and nothing is pending, else infinity.
     fn start_value(&self) -> M {
         if self.found && !self.pending {
-            self.g.get(self.start)
+            self.g_of(self.start)
         } else {
             M::INF
         }
@@ -186,7 +202,7 @@ impl<M: Metric> Core<M> {
         // Every move costs at least one cell length: the path has at most g(start) + 1 cells
         // (room for them at once, not by doubling).
         let room =
-            (self.g.get(self.start).to_f64() as usize).saturating_add(1).min(self.costs.len());
+            (self.g_of(self.start).to_f64() as usize).saturating_add(1).min(self.costs.len());
         let mut path = Vec::with_capacity(room);
         path.push(self.start as usize);
         let mut steps: Vec<f64> = Vec::with_capacity(room);
@@ -201,14 +217,14 @@ impl<M: Metric> Core<M> {
                 mask &= mask - 1;
                 let j = cur.wrapping_add(self.off[k]);
                 let cost = M::STEP[k].add(table[self.costs.level(j as usize) as usize]);
-                let v = cost.add(self.g.get(j));
+                let v = cost.add(self.g_of(j));
                 if v < best {
                     best = v;
                     next = j;
                     step = k;
                 }
             }
-            if next == u32::MAX || self.g.get(next) >= self.g.get(cur) {
+            if next == u32::MAX || self.g_of(next) >= self.g_of(cur) {
                 debug_assert!(false, "D* Lite path descent failed at cell {cur}");
                 return None;
             }

@@ -9,14 +9,14 @@
 //! A cell's state is its value and tag (see [`crate::plan::g_values`]). The search frontier is
 //! made of *fresh* cells (g infinite, rhs the value), which need no record: a first plan writes
 //! nothing but the cells it reaches and the open list. Cells whose g is finite and wrong (after
-//! a change of the map) keep their rhs and key in a record.
+//! a change of the map) keep their g, rhs and key in a record.
 //!
 //! The open list has lazy deletion: a vertex whose key changes gets a new entry, and an entry is
 //! acted on only if it is the vertex's newest: a record holds its key; a fresh cell's newest
 //! entry is the first of its entries to come up that is not below the key of its value.
 
 use super::core::{Core, Record};
-use crate::plan::g_values::FRESH;
+use crate::plan::g_values::{decode, may_lower, FRESH};
 use crate::plan::metric::Metric;
 use crate::plan::moves::neighbour_coords;
 use crate::plan::open_list::Queue;
@@ -49,11 +49,11 @@ impl<M: Metric> Core<M> {
         let start = self.start;
         let mut tally = Tally::default();
         // The start's key when consistent: g(start) only changes when the start is expanded.
-        let mut start_key = M::start_key(self.g.get(start), self.km);
+        let mut start_key = M::start_key(self.g_of(start), self.km);
         while let Some((key, u)) = self.open.pop_min() {
             // The key test first: it fails on almost every pop (in a first plan g(start) is
             // infinite until the start is expanded), and then rhs(start) is not looked up.
-            if key >= start_key && self.g.get(start) == self.rhs(start) {
+            if key >= start_key && self.g_of(start) == self.rhs(start) {
                 self.open.push(key, u);
                 break;
             }
@@ -83,8 +83,8 @@ impl<M: Metric> Core<M> {
                 }
                 tally.pops += 1;
                 tally.expansions += 1;
-                // Overconsistent: g becomes rhs, and the value already holds it.
-                self.g.set_tag(u, 0);
+                // Overconsistent: g becomes rhs, the value.
+                self.g.set_both(u, val, 0);
                 self.open_count -= 1;
                 self.expand_overconsistent(u, cu, ru, val, &mut tally);
                 if u == start {
@@ -101,7 +101,7 @@ impl<M: Metric> Core<M> {
             // changes when a vertex is expanded), so it is recomputed only after a move; an old
             // key is a lower bound of the fresh one.
             if self.stale_keys {
-                let fresh = self.key_at(cu, ru, val, rec.rhs);
+                let fresh = self.key_at(cu, ru, rec.g, rec.rhs);
                 if key < fresh {
                     self.records[tag as usize - 1].key = fresh;
                     self.open.push(fresh, u);
@@ -110,23 +110,22 @@ impl<M: Metric> Core<M> {
                 }
             }
             tally.expansions += 1;
-            if val > rec.rhs {
-                self.g.set(u, rec.rhs);
-                self.free_record(u, tag);
+            if rec.g > rec.rhs {
+                self.free_record(u, tag, rec.rhs);
                 self.expand_overconsistent(u, cu, ru, rec.rhs, &mut tally);
             } else {
                 self.exact_fresh = false;
-                self.expand_underconsistent(u, tag, cu, ru, val, rec.rhs);
+                self.expand_underconsistent(u, tag, cu, ru, rec.g, rec.rhs);
             }
             if u == start {
-                start_key = M::start_key(self.g.get(start), self.km);
+                start_key = M::start_key(self.g_of(start), self.km);
             }
         }
         self.stats.expansions += tally.expansions;
         self.stats.heap_pops += tally.pops;
         self.stats.heap_pushes += tally.pushes;
         self.stats.vertex_updates += tally.updates;
-        let gs = self.g.get(start);
+        let gs = self.g_of(start);
         self.found = gs < M::INF && gs == self.rhs(start);
         self.finish(t0);
         self.found
@@ -151,22 +150,21 @@ impl<M: Metric> Core<M> {
         let mask = self.costs.moves(u as usize);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         if cu.wrapping_sub(1) < w.wrapping_sub(2) && ru.wrapping_sub(1) < h.wrapping_sub(2) {
-            let (vals, tags) = self.g.around(u, w);
-            let (mut lower, mut recorded) = (0u8, 0u8);
-            for k in 0..8 {
+            let words = self.g.around(u, w);
+            let mut lower = 0u8;
+            for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
                 // Added in the order of `compute_rhs` and of the test of
                 // `expand_underconsistent` (with `f64` costs the sums must be equal to the bit).
-                let cand = M::STEP[k].add(c_in).add(gnew);
-                let plain = rhs_is_value(tags[k]);
-                lower |= u8::from(plain & (cand < vals[k])) << k;
-                recorded |= u8::from(!plain) << k;
+                let cand = step.add(c_in).add(gnew);
+                lower |= u8::from(may_lower(word, cand)) << k;
             }
-            let mut todo = (lower | recorded) & mask;
+            let mut todo = lower & mask;
             while todo != 0 {
                 let k = todo.trailing_zeros() as usize;
                 todo &= todo - 1;
                 let cand = M::STEP[k].add(c_in).add(gnew);
-                self.relax(u, cu, ru, k, cand, vals[k], tags[k], tally);
+                let (val, tag) = decode(words[k]);
+                self.relax(u, cu, ru, k, cand, val, tag, tally);
             }
             return;
         }
@@ -214,19 +212,19 @@ impl<M: Metric> Core<M> {
             } else {
                 // Consistent at a finite g above cand: overconsistent, with a record.
                 let key = self.key_at(cs, rs, val, cand);
-                self.set_record(s, 0, cand, key);
+                self.set_record(s, 0, val, cand, key);
             }
             return;
         }
-        let rhs_s = self.records[tag as usize - 1].rhs;
-        if cand < rhs_s {
+        let rec = self.records[tag as usize - 1];
+        if cand < rec.rhs {
             tally.updates += 1;
-            if cand == val {
-                self.free_record(s, tag);
+            if cand == rec.g {
+                self.free_record(s, tag, rec.g);
             } else {
                 let (cs, rs) = neighbour_coords(cu, ru, k);
-                let key = self.key_at(cs, rs, val, cand);
-                self.set_record(s, tag, cand, key);
+                let key = self.key_at(cs, rs, rec.g, cand);
+                self.set_record(s, tag, rec.g, cand, key);
             }
         }
     }
@@ -234,8 +232,7 @@ impl<M: Metric> Core<M> {
     /// Underconsistent `u` (tag `tag`, g `gold` below its rhs `rhs`): raise it to infinity and
     /// repair the predecessors whose rhs relied on its old g value.
     fn expand_underconsistent(&mut self, u: u32, tag: u32, cu: u32, ru: u32, gold: M, rhs: M) {
-        self.free_record(u, tag);
-        self.g.set(u, M::INF);
+        self.free_record(u, tag, M::INF);
         self.set_rhs(u, cu, ru, rhs);
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
         let mut mask = self.costs.moves(u as usize);
@@ -261,12 +258,13 @@ impl<M: Metric> Core<M> {
         }
     }
 
-    /// `v` (tag `tag`: 0 or a record's) has a finite g and is inconsistent with rhs `rhs` and key
-    /// `key`: records it, and puts an entry in the open list unless its newest one has that key.
+    /// `v` (tag `tag`: 0 or a record's) has the finite g `g` and is inconsistent with rhs `rhs`
+    /// and key `key`: records it, and puts an entry in the open list unless its newest one has
+    /// that key.
     #[inline(always)]
-    fn set_record(&mut self, v: u32, tag: u32, rhs: M, key: M::Key) {
+    fn set_record(&mut self, v: u32, tag: u32, g: M, rhs: M, key: M::Key) {
         if tag == 0 {
-            let rec = Record { rhs, key };
+            let rec = Record { g, rhs, key };
             let i = match self.free.pop() {
                 Some(i) => {
                     self.records[i as usize] = rec;
@@ -281,7 +279,7 @@ impl<M: Metric> Core<M> {
                     self.records.len() as u32 - 1
                 }
             };
-            self.g.set_tag(v, i + 1);
+            self.g.set_both(v, g, i + 1);
             self.open_count += 1;
         } else {
             let rec = &mut self.records[tag as usize - 1];
@@ -295,16 +293,16 @@ impl<M: Metric> Core<M> {
         self.stats.heap_pushes += 1;
     }
 
-    /// `v` (with record tag `tag`) is consistent at its value: its record is freed, and its
+    /// `v` (with record tag `tag`) is consistent at the value `g`: its record is freed, and its
     /// open-list entries are stale.
     #[inline(always)]
-    fn free_record(&mut self, v: u32, tag: u32) {
+    fn free_record(&mut self, v: u32, tag: u32, g: M) {
         if self.free.len() < self.free.capacity() {
             self.free.push(tag - 1);
         } else {
             grow_and_push(&mut self.free, tag - 1);
         }
-        self.g.set_tag(v, 0);
+        self.g.set_both(v, g, 0);
         self.open_count -= 1;
     }
 
@@ -312,7 +310,7 @@ impl<M: Metric> Core<M> {
     pub(super) fn set_rhs(&mut self, v: u32, cv: u32, rv: u32, r: M) {
         self.stats.vertex_updates += 1;
         let (val, tag) = self.g.get_both(v);
-        let g = if tag == FRESH { M::INF } else { val };
+        let g = self.g_of(v);
         if r == g {
             match tag {
                 0 => {}
@@ -320,7 +318,7 @@ impl<M: Metric> Core<M> {
                     self.g.set_both(v, M::INF, 0);
                     self.open_count -= 1;
                 }
-                _ => self.free_record(v, tag),
+                _ => self.free_record(v, tag, g),
             }
         } else if g == M::INF {
             // rhs finite (it differs from g): fresh. (A recorded cell has a finite g.)
@@ -334,7 +332,7 @@ impl<M: Metric> Core<M> {
             self.stats.heap_pushes += 1;
         } else {
             let key = self.key_at(cv, rv, g, r);
-            self.set_record(v, tag, r, key);
+            self.set_record(v, tag, g, r, key);
         }
     }
 
@@ -347,7 +345,7 @@ impl<M: Metric> Core<M> {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             let j = v.wrapping_add(self.off[k]);
-            let x = M::STEP[k].add(table[self.costs.level(j as usize) as usize]).add(self.g.get(j));
+            let x = M::STEP[k].add(table[self.costs.level(j as usize) as usize]).add(self.g_of(j));
             if x < best {
                 best = x;
             }
@@ -396,7 +394,7 @@ impl<M: Metric> Core<M> {
                 self.key_at(c, r, M::INF, val)
             } else {
                 let i = tag as usize - 1;
-                let key = self.key_at(c, r, val, self.records[i].rhs);
+                let key = self.key_at(c, r, self.records[i].g, self.records[i].rhs);
                 self.records[i].key = key;
                 key
             };
