@@ -6,6 +6,13 @@
 //! `cargo run --release -p wmr-nav --example plan_profile -- MAP.map SCEN.scen [N]`
 //! `cargo run --release -p wmr-nav --example plan_profile -- floor [N]` (or a ROS map's `.yaml`
 //! instead of `floor`: band costs, seeded pairs)
+//!
+//! With `PLAN_PROFILE_REPLAN=1`, replanning instead of first plans: for each pair, the run of
+//! `wmr-nav bench planner`'s freespace navigation (the map unknown, every cell free; the robot
+//! moves one cell at a time along the current path, senses the true map within 10 cells and
+//! replans after every change), the time and expansions of the replans' `compute` only. With
+//! `PLAN_PROFILE_ASTAR=1` as well, A* plans from scratch after every replan, as the benchmark's
+//! oracle does (its memory traffic between two computes is then that of the benchmark).
 
 use std::time::Instant;
 use wmr_nav::cost::{CostMap, CostParams};
@@ -42,6 +49,10 @@ fn main() {
             .collect();
         (costs, pairs)
     };
+    if std::env::var_os("PLAN_PROFILE_REPLAN").is_some() {
+        replanning(&costs, &pairs);
+        return;
+    }
     let (mut t_new, mut t_compute, mut t_cost, mut exp, mut sum) = (0.0, 0.0, 0.0, 0u64, 0.0);
     let (mut a_fwd, mut a_bwd) = (0u64, 0u64);
     let (mut pushes, mut pops, mut updates) = (0u64, 0u64, 0u64);
@@ -78,6 +89,80 @@ fn main() {
         t_compute * 1e3,
         t_compute * 1e9 / exp.max(1) as f64,
         t_cost * 1e3
+    );
+    let per = |x: u64| x as f64 / exp.max(1) as f64;
+    println!(
+        "per expansion: {:.2} open-list pushes, {:.2} pops acted on, {:.2} vertex updates",
+        per(pushes),
+        per(pops),
+        per(updates)
+    );
+}
+
+/// Freespace replanning runs between `pairs` on the true map `truth` (see the module's docs).
+fn replanning(truth: &CostMap, pairs: &[(usize, usize)]) {
+    const R: i64 = 10;
+    let with_astar = std::env::var_os("PLAN_PROFILE_ASTAR").is_some();
+    let (w, h) = (truth.width() as i64, truth.height() as i64);
+    let (mut t_compute, mut exp, mut replans, mut steps) = (0.0, 0u64, 0u64, 0u64);
+    let (mut pushes, mut pops, mut updates) = (0u64, 0u64, 0u64);
+    for &(s, g) in pairs {
+        let known = CostMap::from_blocked(truth.width(), truth.height(), &vec![false; truth.len()]);
+        let mut p = DStarLite::new(known, s, g).unwrap();
+        let mut robot = s;
+        let mut first = true;
+        let mut path: Vec<usize> = Vec::new();
+        let mut at = 0;
+        loop {
+            let (x, y) = truth.coords(robot);
+            let mut changes = Vec::new();
+            for dy in -R..=R {
+                for dx in -R..=R {
+                    let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                    if dx * dx + dy * dy <= R * R && nx >= 0 && ny >= 0 && nx < w && ny < h {
+                        let i = truth.index(nx as usize, ny as usize);
+                        if truth.level(i) != p.costs().level(i) {
+                            changes.push((i, truth.level(i)));
+                        }
+                    }
+                }
+            }
+            if first || !changes.is_empty() {
+                p.move_start(robot).unwrap();
+                p.update_cells(&changes).unwrap();
+                let before = *p.stats();
+                p.compute();
+                if !first {
+                    let st = p.stats();
+                    t_compute += (st.total_compute - before.total_compute).as_secs_f64();
+                    exp += st.expansions - before.expansions;
+                    pushes += st.heap_pushes - before.heap_pushes;
+                    pops += st.heap_pops - before.heap_pops;
+                    updates += st.vertex_updates - before.vertex_updates;
+                    replans += 1;
+                }
+                first = false;
+                if with_astar {
+                    std::hint::black_box(wmr_nav::plan::astar(p.costs(), robot, g).unwrap());
+                }
+                match p.path() {
+                    Some(q) => (path, at) = (q, 0),
+                    None => break,
+                }
+            }
+            if robot == g {
+                break;
+            }
+            at += 1;
+            robot = path[at];
+            steps += 1;
+        }
+    }
+    println!(
+        "{} runs, {steps} steps, {replans} replans, {exp} expansions: compute {:.3} ms ({:.1} ns/expansion)",
+        pairs.len(),
+        t_compute * 1e3,
+        t_compute * 1e9 / exp.max(1) as f64,
     );
     let per = |x: u64| x as f64 / exp.max(1) as f64;
     println!(

@@ -22,6 +22,7 @@
 //! a large map costs no pass over it.
 
 use super::metric::Metric;
+use super::moves;
 use std::marker::PhantomData;
 
 /// The tag [`GValues::get_both`] gives a cell whose g is infinite and whose rhs is its value
@@ -68,16 +69,11 @@ impl<M: Metric> GValues<M> {
     }
 
     /// The words of the eight neighbours of cell `i`, in the order of
-    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide:
-    /// three reads of three words, one per row, so three bounds checks instead of eight.
+    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide
+    /// (see [`moves::window`]).
     #[inline(always)]
     pub(crate) fn around(&self, i: u32, w: u32) -> [u64; 8] {
-        let row = |a: u32| -> &[u64; 3] {
-            self.stored[a as usize..][..3].try_into().expect("a slice of three")
-        };
-        let (n, m, s) = (row(i - w - 1), row(i - 1), row(i + w - 1));
-        // E, S, W, N, SE, SW, NW, NE.
-        [m[2], s[1], m[0], n[1], s[2], s[0], n[0], n[2]].map(|x| x ^ M::INF.to_bits())
+        moves::window(&self.stored, i, w).map(|x| x ^ M::INF.to_bits())
     }
 
     /// Number of cells.
@@ -115,6 +111,18 @@ pub(crate) fn may_lower<M: Metric>(w: u64, cand: M) -> bool {
     cand.to_bits() < w & !FRESH_BIT
 }
 
+/// Whether a word is a recorded cell's (above infinity's bits, top bit clear).
+#[inline(always)]
+pub(crate) fn is_record<M: Metric>(w: u64) -> bool {
+    w.wrapping_sub(M::INF.to_bits() + 1) < FRESH_BIT - (M::INF.to_bits() + 1)
+}
+
+/// The bits of a consistent or fresh cell's rhs (its value); meaningless for a recorded cell.
+#[inline(always)]
+pub(crate) fn rhs_bits(w: u64) -> u64 {
+    w & !FRESH_BIT
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,10 +154,10 @@ mod tests {
         check::<u64>(&[0, 12345, 1 << 32, FIXED_INF - 1, FIXED_INF]);
     }
 
-    /// [`may_lower`] against the decoded word: below a consistent or fresh value, always for a
-    /// record.
+    /// [`may_lower`], [`is_record`] and [`rhs_bits`] against the decoded word: may lower below a
+    /// consistent or fresh value, always for a record.
     #[test]
-    fn may_lower_agrees_with_the_decoded_word() {
+    fn word_tests_agree_with_the_decoded_word() {
         fn check<M: Metric>(values: &[M], cands: &[M]) {
             let mut g = GValues::<M>::new(1);
             for &v in values {
@@ -162,6 +170,10 @@ mod tests {
                     for &c in cands {
                         let expect = if tag == 0 || tag == FRESH { c < v } else { true };
                         assert_eq!(may_lower(w, c), expect);
+                        assert_eq!(is_record::<M>(w), tag != 0 && tag != FRESH);
+                        if tag == 0 || tag == FRESH {
+                            assert_eq!(rhs_bits(w), v.to_bits());
+                        }
                     }
                 }
             }

@@ -18,10 +18,47 @@ pub(crate) fn neighbour_coords(col: u32, row: u32, k: usize) -> (u32, u32) {
     (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr))
 }
 
+/// The eight neighbours of cell `i` in a row-major table `w` cells wide, in the order of
+/// [`MOVES`], for a cell with a neighbour on every side: three reads of three cells, one per
+/// row, so three bounds checks instead of eight.
+#[inline(always)]
+pub(crate) fn window<T: Copy>(cells: &[T], i: u32, w: u32) -> [T; 8] {
+    let row = |a: u32| -> &[T; 3] { cells[a as usize..][..3].try_into().expect("three cells") };
+    let (n, m, s) = (row(i - w - 1), row(i - 1), row(i + w - 1));
+    // E, S, W, N, SE, SW, NW, NE.
+    [m[2], s[1], m[0], n[1], s[2], s[0], n[0], n[2]]
+}
+
+/// Whether cell `(col, row)` has a neighbour on every side on a map `w` x `h` cells (then
+/// [`window`] applies).
+#[inline(always)]
+pub(crate) fn inside(col: u32, row: u32, w: u32, h: u32) -> bool {
+    col.wrapping_sub(1) < w.wrapping_sub(2) && row.wrapping_sub(1) < h.wrapping_sub(2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::cost::CostMap;
+
+    /// The window of a cell inside the border lists its neighbours by each move's offset, and
+    /// `inside` holds exactly for those cells.
+    #[test]
+    fn window_lists_the_neighbours_in_move_order() {
+        for (w, h) in [(1, 1), (2, 5), (3, 3), (6, 4)] {
+            let cells: Vec<u32> = (0..(w * h) as u32).collect();
+            let off = offsets(w);
+            for i in 0..w * h {
+                let (c, r) = (i % w, i / w);
+                let has_all = c > 0 && r > 0 && c + 1 < w && r + 1 < h;
+                assert_eq!(inside(c as u32, r as u32, w as u32, h as u32), has_all);
+                if has_all {
+                    let got = window(&cells, i as u32, w as u32);
+                    assert_eq!(got, off.map(|o| (i as u32).wrapping_add(o)));
+                }
+            }
+        }
+    }
 
     /// Offsets and neighbour coordinates lead to the neighbours of [`CostMap::neighbor`].
     #[test]

@@ -82,9 +82,11 @@ pub(crate) struct RadixQueue {
 #[inline(always)]
 fn bucket_of(key: u64, last: u64) -> usize {
     debug_assert!(key < 1 << 63, "radix heap key {key} not below 2^63");
-    // Below 64 since both keys are below `2^63` (the mask only lets the compiler drop the bounds
-    // check of the bucket's index).
-    (64 - (key ^ last).leading_zeros()) as usize & (BUCKETS - 1)
+    // `64 - leading_zeros(x)` is `ilog2(2x + 1)` (0 for x = 0), and `2x + 1` is never 0, so
+    // the compiler emits one bit scan with no branch or select for zero. Below 64 since both
+    // keys are below `2^63` (the mask only lets the compiler drop the bounds check of the
+    // bucket's index).
+    ((((key ^ last) << 1) | 1).ilog2() as usize) & (BUCKETS - 1)
 }
 
 impl RadixQueue {
@@ -121,12 +123,13 @@ impl RadixQueue {
             let mut moving = std::mem::take(&mut self.buckets[b]);
             let last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
             self.last = last;
-            // `last` and the bit set in locals: the loop's only stores are the entries and the
-            // buckets' lengths.
+            // `last`, the bit set and the buckets' address in locals: the loop's only stores are
+            // the entries and the buckets' lengths, and it reads nothing else of the queue.
             let mut filled = self.filled & !(1 << b);
+            let buckets: &mut [Vec<Item>; BUCKETS] = &mut self.buckets;
             for &e in &moving {
                 let nb = bucket_of(e.key, last);
-                let v = &mut self.buckets[nb];
+                let v = &mut buckets[nb];
                 if v.len() < v.capacity() {
                     v.push(e);
                 } else {

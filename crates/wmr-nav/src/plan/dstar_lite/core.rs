@@ -176,7 +176,7 @@ impl<M: Metric> Core<M> {
         for v in affected {
             if v != self.goal {
                 let (cv, rv) = self.div.coords(v);
-                let r = self.compute_rhs(v);
+                let r = self.compute_rhs(v, cv, rv);
                 self.set_rhs(v, cv, rv, r);
             }
         }

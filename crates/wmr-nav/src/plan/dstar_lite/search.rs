@@ -16,9 +16,9 @@
 //! entry is the first of its entries to come up that is not below the key of its value.
 
 use super::core::{Core, Record};
-use crate::plan::g_values::{decode, may_lower, FRESH};
+use crate::plan::g_values::{decode, is_record, may_lower, rhs_bits, FRESH};
 use crate::plan::metric::Metric;
-use crate::plan::moves::neighbour_coords;
+use crate::plan::moves::{inside, neighbour_coords, window};
 use crate::plan::open_list::Queue;
 use std::time::Instant;
 
@@ -149,7 +149,7 @@ impl<M: Metric> Core<M> {
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
         let mask = self.costs.moves(u as usize);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
-        if cu.wrapping_sub(1) < w.wrapping_sub(2) && ru.wrapping_sub(1) < h.wrapping_sub(2) {
+        if inside(cu, ru, w, h) {
             let words = self.g.around(u, w);
             let mut lower = 0u8;
             for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
@@ -231,19 +231,34 @@ impl<M: Metric> Core<M> {
 
     /// Underconsistent `u` (tag `tag`, g `gold` below its rhs `rhs`): raise it to infinity and
     /// repair the predecessors whose rhs relied on its old g value.
+    ///
+    /// Inside the border the neighbours' words are read at once and the ones whose rhs may be
+    /// `gold` plus the step found without a branch (a consistent or fresh cell's rhs is in its
+    /// word; a recorded cell's is looked up); only those are visited.
     fn expand_underconsistent(&mut self, u: u32, tag: u32, cu: u32, ru: u32, gold: M, rhs: M) {
         self.free_record(u, tag, M::INF);
         self.set_rhs(u, cu, ru, rhs);
         let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mut mask = self.costs.moves(u as usize);
-        while mask != 0 {
-            let k = mask.trailing_zeros() as usize;
-            mask &= mask - 1;
+        let mask = self.costs.moves(u as usize);
+        let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
+        let mut todo = mask;
+        if inside(cu, ru, w, h) {
+            let words = self.g.around(u, w);
+            let mut maybe = 0u8;
+            for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
+                let cand = step.add(c_in).add(gold);
+                maybe |= u8::from(is_record::<M>(word) || rhs_bits(word) == cand.to_bits()) << k;
+            }
+            todo &= maybe;
+        }
+        while todo != 0 {
+            let k = todo.trailing_zeros() as usize;
+            todo &= todo - 1;
             let s = u.wrapping_add(self.off[k]);
             // The goal's rhs (0) never equals a positive cost: it is never recomputed here.
             if self.rhs(s) == M::STEP[k].add(c_in).add(gold) {
                 let (cs, rs) = neighbour_coords(cu, ru, k);
-                let r = self.compute_rhs(s);
+                let r = self.compute_rhs(s, cs, rs);
                 self.set_rhs(s, cs, rs, r);
             }
         }
@@ -336,14 +351,35 @@ impl<M: Metric> Core<M> {
         }
     }
 
-    /// min over successors s' of c(v, s') + g(s').
-    pub(super) fn compute_rhs(&self, v: u32) -> M {
+    /// min over successors s' of c(v, s') + g(s') (`v` at `(cv, rv)`).
+    ///
+    /// Inside the border, the eight neighbours' words and levels are read as three rows each and
+    /// the minimum over the allowed moves taken without a branch (a fresh cell counts as
+    /// infinite; a recorded cell's g, in its record, is looked up afterwards).
+    pub(super) fn compute_rhs(&self, v: u32, cv: u32, rv: u32) -> M {
         let table = M::table(&self.costs);
+        let mask = self.costs.moves(v as usize);
+        let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         let mut best = M::INF;
-        let mut mask = self.costs.moves(v as usize);
-        while mask != 0 {
-            let k = mask.trailing_zeros() as usize;
-            mask &= mask - 1;
+        let mut todo = mask;
+        if inside(cv, rv, w, h) {
+            let words = self.g.around(v, w);
+            let levels = window(self.costs.levels(), v, w);
+            let mut records = 0u8;
+            for k in 0..8 {
+                let word = words[k];
+                records |= u8::from(is_record::<M>(word)) << k;
+                // A fresh or recorded cell's word is above infinity's bits.
+                let g = M::from_bits(word.min(M::INF.to_bits()));
+                let x = M::STEP[k].add(table[levels[k] as usize]).add(g);
+                let allowed = mask & (1 << k) != 0;
+                best = if allowed && x < best { x } else { best };
+            }
+            todo &= records;
+        }
+        while todo != 0 {
+            let k = todo.trailing_zeros() as usize;
+            todo &= todo - 1;
             let j = v.wrapping_add(self.off[k]);
             let x = M::STEP[k].add(table[self.costs.level(j as usize) as usize]).add(self.g_of(j));
             if x < best {
