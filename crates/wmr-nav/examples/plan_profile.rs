@@ -90,13 +90,7 @@ fn main() {
         t_compute * 1e9 / exp.max(1) as f64,
         t_cost * 1e3
     );
-    let per = |x: u64| x as f64 / exp.max(1) as f64;
-    println!(
-        "per expansion: {:.2} open-list pushes, {:.2} pops acted on, {:.2} vertex updates",
-        per(pushes),
-        per(pops),
-        per(updates)
-    );
+    print_per_expansion(exp, pushes, pops, updates);
 }
 
 /// Freespace replanning runs between `pairs` on the true map `truth` (see the module's docs).
@@ -164,6 +158,11 @@ fn replanning(truth: &CostMap, pairs: &[(usize, usize)]) {
         t_compute * 1e3,
         t_compute * 1e9 / exp.max(1) as f64,
     );
+    print_per_expansion(exp, pushes, pops, updates);
+}
+
+/// The open-list and vertex-update counts per expansion.
+fn print_per_expansion(exp: u64, pushes: u64, pops: u64, updates: u64) {
     let per = |x: u64| x as f64 / exp.max(1) as f64;
     println!(
         "per expansion: {:.2} open-list pushes, {:.2} pops acted on, {:.2} vertex updates",
