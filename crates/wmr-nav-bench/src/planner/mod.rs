@@ -241,8 +241,8 @@ impl Totals {
 
     fn add_replanning(&mut self, setup: Setup, r: &replay::Replay) {
         self.disagreements += r.disagreements;
-        self.replan_compute_s += r.dstar_compute_s;
-        self.replan_exp += r.dstar_exp;
+        self.replan_compute_s += r.replan_compute_s;
+        self.replan_exp += r.replan_exp;
         let t = &mut self.replanning[setup as usize];
         t.0 += r.dstar_s;
         t.1 += r.astar_s;
@@ -312,6 +312,7 @@ fn bench_map(
         dstar_expansions: fp.dstar_exp,
         astar_expansions: fp.astar_exp,
         pathfinding_expansions: fp.pf_exp,
+        ns_per_expansion: ratio(fp.dstar_compute_s * 1e9, fp.dstar_exp as f64),
         first_plan_ratio_vs_pathfinding: ratio(fp.dstar_s, fp.pf_s),
         astar_ratio_vs_pathfinding: ratio(fp.astar_s, fp.pf_s),
         cost_disagreements: fp.disagreements,
@@ -355,6 +356,7 @@ fn replanning_run(line: usize, r: &replay::Replay) -> ReplanningRun {
         reached_goal: r.reached,
         dstar_ms: r.dstar_s * 1e3,
         astar_ms: r.astar_s * 1e3,
+        ns_per_expansion: ratio(r.replan_compute_s * 1e9, r.replan_exp as f64),
         dstar_expansions: r.dstar_exp,
         astar_expansions: r.astar_exp,
         time_ratio: ratio(r.dstar_s, r.astar_s),

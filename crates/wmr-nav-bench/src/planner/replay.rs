@@ -26,8 +26,10 @@ pub(crate) struct Replay {
     pub(crate) replans: usize,
     pub(crate) reached: bool,
     pub(crate) dstar_s: f64,
-    /// D* Lite's `compute` alone (no `move_start` or `update_cells`).
-    pub(crate) dstar_compute_s: f64,
+    /// D* Lite's `compute` alone (no `move_start` or `update_cells`) of the plans after the
+    /// first (the replans proper), and their expansions.
+    pub(crate) replan_compute_s: f64,
+    pub(crate) replan_exp: u64,
     pub(crate) astar_s: f64,
     pub(crate) dstar_exp: u64,
     pub(crate) astar_exp: u64,
@@ -40,7 +42,12 @@ pub(crate) struct Replay {
 }
 
 /// The cells within [`SENSE_RADIUS`] of the robot where the truth differs from the knowledge.
-fn sense(truth: &CostMap, known: &CostMap, robot: usize, offsets: &[(i64, i64)]) -> Vec<usize> {
+pub(crate) fn sense(
+    truth: &CostMap,
+    known: &CostMap,
+    robot: usize,
+    offsets: &[(i64, i64)],
+) -> Vec<usize> {
     let (x, y) = truth.coords(robot);
     let (w, h) = (truth.width() as i64, truth.height() as i64);
     let mut out = Vec::new();
@@ -56,7 +63,7 @@ fn sense(truth: &CostMap, known: &CostMap, robot: usize, offsets: &[(i64, i64)])
     out
 }
 
-fn sense_offsets() -> Vec<(i64, i64)> {
+pub(crate) fn sense_offsets() -> Vec<(i64, i64)> {
     let r = SENSE_RADIUS;
     let mut v = Vec::new();
     for dy in -r..=r {
@@ -124,8 +131,13 @@ fn replan(
     planner.update_cells(changes).expect("on the map");
     let found = planner.compute();
     res.dstar_s += t.elapsed().as_secs_f64();
-    res.dstar_exp += planner.stats().expansions - before.expansions;
-    res.dstar_compute_s += (planner.stats().total_compute - before.total_compute).as_secs_f64();
+    let exp = planner.stats().expansions - before.expansions;
+    res.dstar_exp += exp;
+    if res.replans > 0 {
+        res.replan_exp += exp;
+        res.replan_compute_s +=
+            (planner.stats().total_compute - before.total_compute).as_secs_f64();
+    }
     res.replans += 1;
     let d_cost = found.then(|| planner.cost());
     if with_astar {

@@ -27,8 +27,8 @@ pub struct PlannerReport {
     pub replan_expansion_ratio_vs_repeated_astar_known_map: f64,
     /// D* Lite's first plans, compute only: ns per expansion.
     pub ns_per_expansion: f64,
-    /// D* Lite's replans over all replanning runs, compute only (no `update_cells`): ns per
-    /// expansion.
+    /// D* Lite's replans over all replanning runs (each run's first plan excluded), compute only
+    /// (no `update_cells`): ns per expansion.
     pub ns_per_expansion_replanning: f64,
     /// Bytes per cell on the largest map (see [`MapRow::bytes_per_cell`]).
     pub bytes_per_cell: f64,
@@ -69,6 +69,8 @@ pub struct MapRow {
     pub astar_expansions: u64,
     /// `pathfinding`'s expansions (calls of the successor function), summed.
     pub pathfinding_expansions: u64,
+    /// D* Lite's `compute` alone (the last repetition of each scenario) per expansion, ns.
+    pub ns_per_expansion: f64,
     /// `dstar_ms / pathfinding_ms`.
     pub first_plan_ratio_vs_pathfinding: f64,
     /// `astar_ms / pathfinding_ms`.
@@ -138,6 +140,8 @@ pub struct ReplanningRun {
     pub dstar_ms: f64,
     /// Repeated A*'s time, summed.
     pub astar_ms: f64,
+    /// D* Lite's `compute` alone per expansion over the replans (the first plan excluded), ns.
+    pub ns_per_expansion: f64,
     /// D* Lite's expansions, summed.
     pub dstar_expansions: u64,
     /// Repeated A*'s expansions, summed.

@@ -1,10 +1,11 @@
 //! The planner benchmark's parts that do not depend on timing.
 
 use super::cases::{building_case, sample, MapCase};
-use super::replay::replay;
+use super::replay::{replay, sense, sense_offsets};
 use super::world::{blobs, worlds, Setup, BLOB_FRACTION};
 use super::*;
 use wmr_nav::cost::{CostMap, LETHAL};
+use wmr_nav::plan::DStarLite;
 
 /// The built-in floor with band costs and seeded pairs, and its longest pair.
 fn floor() -> (MapCase, usize, usize) {
@@ -85,6 +86,22 @@ fn replay_agrees_with_the_astar_oracle() {
             assert_eq!(r.events.len(), r.replans);
             assert_eq!(r.costs.len(), r.replans);
             assert!(r.astar_exp > 0);
+            // The replans' counts leave out the first plan: a planner of its own on the same
+            // knowledge (the map as known, and what the robot senses at the start) expands what
+            // the run's first plan did.
+            let (truth, known) = worlds(case, setup, s, g, 3);
+            let seen = sense(&truth, &known, s, &sense_offsets());
+            let mut first = DStarLite::new(known, s, g).unwrap();
+            let changes: Vec<(usize, u8)> = seen.iter().map(|&i| (i, truth.level(i))).collect();
+            first.update_cells(&changes).unwrap();
+            first.compute();
+            assert_eq!(
+                r.replan_exp,
+                r.dstar_exp - first.stats().expansions,
+                "{} {setup}",
+                case.name
+            );
+            assert!(r.replan_exp > 0 || r.replans == 1, "{} {setup}", case.name);
         }
     }
 }
@@ -178,6 +195,7 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
             "map",
             "navigation_freespace",
             "navigation_known_map",
+            "ns_per_expansion",
             "optimal_mismatches",
             "pathfinding_expansions",
             "pathfinding_ms",
@@ -193,6 +211,7 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
             "dstar_expansions",
             "dstar_ms",
             "expansion_ratio",
+            "ns_per_expansion",
             "reached_goal",
             "replans",
             "scenario_line",

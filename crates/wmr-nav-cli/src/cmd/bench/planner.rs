@@ -185,7 +185,7 @@ fn print_header(reps: usize) -> anyhow::Result<()> {
          navigation: replans, D* Lite / repeated A* time and expansions, goal reached\n"
     );
     outln!(
-        "{:<34} {:>8} {:>9} {:>9} {:>9} {:>6} {:>6} {:>6} | {:^23} | {:^23}",
+        "{:<34} {:>8} {:>9} {:>9} {:>9} {:>6} {:>6} {:>6} {:>6} | {:^23} | {:^23}",
         "map",
         "cells",
         "D*L ms",
@@ -194,6 +194,7 @@ fn print_header(reps: usize) -> anyhow::Result<()> {
         "D*/pf",
         "A*/pf",
         "B/cell",
+        "ns/exp",
         "freespace (b1)",
         "known map (b2)"
     );
@@ -202,7 +203,7 @@ fn print_header(reps: usize) -> anyhow::Result<()> {
 
 fn map_line(row: &MapRow) -> String {
     let mut line = format!(
-        "{:<34} {:>8} {:>9.1} {:>9.1} {:>9.1} {:>6.2} {:>6.2} {:>6.1}",
+        "{:<34} {:>8} {:>9.1} {:>9.1} {:>9.1} {:>6.2} {:>6.2} {:>6.1} {:>6.0}",
         row.map,
         row.cells,
         row.dstar_ms,
@@ -210,7 +211,8 @@ fn map_line(row: &MapRow) -> String {
         row.pathfinding_ms,
         row.first_plan_ratio_vs_pathfinding,
         row.astar_ratio_vs_pathfinding,
-        row.bytes_per_cell
+        row.bytes_per_cell,
+        row.ns_per_expansion
     );
     for setup in Setup::ALL {
         match row.replanning(setup) {
@@ -256,7 +258,7 @@ fn print_summary(r: &PlannerReport) -> anyhow::Result<()> {
         r.replan_expansion_ratio_vs_repeated_astar_known_map
     );
     outln!(
-        "D* Lite: {:.1} ns per expansion in first plans, {:.1} in replanning (compute only), {:.2} bytes per cell on the largest map (peak of all allocations, cost map included)",
+        "D* Lite: {:.1} ns per expansion in first plans, {:.1} in replanning (compute only; each run's first plan excluded), {:.2} bytes per cell on the largest map (peak of all allocations, cost map included)",
         r.ns_per_expansion, r.ns_per_expansion_replanning, r.bytes_per_cell
     );
     if let Some(ms) = r.berlin_0_1024_longest_ms {
