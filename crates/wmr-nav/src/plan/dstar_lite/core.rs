@@ -118,10 +118,17 @@ impl<M: Metric> Core<M> {
     /// g value of cell `v`.
     #[inline(always)]
     pub fn g_of(&self, v: u32) -> M {
-        match self.g.get_both(v) {
-            (val, 0) => val,
-            (_, FRESH) => M::INF,
-            (_, tag) => self.records[tag as usize - 1].g,
+        let (val, tag) = self.g.get_both(v);
+        self.g_from(val, tag)
+    }
+
+    /// g value of a cell whose word decodes to `(val, tag)`.
+    #[inline(always)]
+    pub fn g_from(&self, val: M, tag: u32) -> M {
+        match tag {
+            0 => val,
+            FRESH => M::INF,
+            _ => self.records[tag as usize - 1].g,
         }
     }
 

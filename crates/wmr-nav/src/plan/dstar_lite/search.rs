@@ -325,7 +325,7 @@ impl<M: Metric> Core<M> {
     pub(super) fn set_rhs(&mut self, v: u32, cv: u32, rv: u32, r: M) {
         self.stats.vertex_updates += 1;
         let (val, tag) = self.g.get_both(v);
-        let g = self.g_of(v);
+        let g = self.g_from(val, tag);
         if r == g {
             match tag {
                 0 => {}
