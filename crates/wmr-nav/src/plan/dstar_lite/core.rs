@@ -205,7 +205,6 @@ impl<M: Metric> Core<M> {
         if self.start_value().order(M::INF).is_ge() {
             return None;
         }
-        let table = M::table(&self.costs);
         // Every move costs at least one cell length: the path has at most g(start) + 1 cells
         // (room for them at once, not by doubling).
         let room =
@@ -214,29 +213,17 @@ impl<M: Metric> Core<M> {
         path.push(self.start as usize);
         let mut steps: Vec<f64> = Vec::with_capacity(room);
         let mut cur = self.start;
+        let (mut col, mut row) = self.div.coords(cur);
         while cur != self.goal {
-            let mut mask = self.costs.moves(cur as usize);
-            let mut best = M::INF;
-            let mut next = u32::MAX;
-            let mut step = 0usize;
-            while mask != 0 {
-                let k = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let j = cur.wrapping_add(self.off[k]);
-                let cost = M::STEP[k].add(table[self.costs.level(j as usize) as usize]);
-                let v = cost.add(self.g_of(j));
-                if v < best {
-                    best = v;
-                    next = j;
-                    step = k;
-                }
-            }
+            let (_, k) = self.best_successor::<true>(cur, col, row);
+            let next = if k < 8 { cur.wrapping_add(self.off[k]) } else { u32::MAX };
             if next == u32::MAX || self.g_of(next) >= self.g_of(cur) {
                 debug_assert!(false, "D* Lite path descent failed at cell {cur}");
                 return None;
             }
             path.push(next as usize);
-            steps.push(MOVES[step].2 + self.costs.penalty(next as usize));
+            steps.push(MOVES[k].2 + self.costs.penalty(next as usize));
+            (col, row) = moves::neighbour_coords(col, row, k);
             cur = next;
         }
         let cost = steps.iter().rev().fold(0.0, |acc, &s| s + acc);

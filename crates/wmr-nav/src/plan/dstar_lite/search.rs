@@ -352,15 +352,25 @@ impl<M: Metric> Core<M> {
     }
 
     /// min over successors s' of c(v, s') + g(s') (`v` at `(cv, rv)`).
+    #[inline(always)]
+    pub(super) fn compute_rhs(&self, v: u32, cv: u32, rv: u32) -> M {
+        self.best_successor::<false>(v, cv, rv).0
+    }
+
+    /// min over successors s' of c(v, s') + g(s') (`v` at `(cv, rv)`) and, with `ARG`, the
+    /// first move in the order of [`crate::cost::MOVES`] that reaches it with a finite value
+    /// (8 if none does).
     ///
     /// Inside the border, the eight neighbours' words and levels are read as three rows each and
     /// the minimum over the allowed moves taken without a branch (a fresh cell counts as
     /// infinite; a recorded cell's g, in its record, is looked up afterwards).
-    pub(super) fn compute_rhs(&self, v: u32, cv: u32, rv: u32) -> M {
+    #[inline(always)]
+    pub(super) fn best_successor<const ARG: bool>(&self, v: u32, cv: u32, rv: u32) -> (M, usize) {
         let table = M::table(&self.costs);
         let mask = self.costs.moves(v as usize);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         let mut best = M::INF;
+        let mut arg = 8;
         let mut todo = mask;
         if inside(cv, rv, w, h) {
             let words = self.g.around(v, w);
@@ -372,8 +382,11 @@ impl<M: Metric> Core<M> {
                 // A fresh or recorded cell's word is above infinity's bits.
                 let g = M::from_bits(word.min(M::INF.to_bits()));
                 let x = M::STEP[k].add(table[levels[k] as usize]).add(g);
-                let allowed = mask & (1 << k) != 0;
-                best = if allowed && x < best { x } else { best };
+                let better = mask & (1 << k) != 0 && x < best;
+                best = if better { x } else { best };
+                if ARG {
+                    arg = if better { k } else { arg };
+                }
             }
             todo &= records;
         }
@@ -382,11 +395,13 @@ impl<M: Metric> Core<M> {
             todo &= todo - 1;
             let j = v.wrapping_add(self.off[k]);
             let x = M::STEP[k].add(table[self.costs.level(j as usize) as usize]).add(self.g_of(j));
-            if x < best {
+            // A recorded neighbour comes after the others: on a tie, the earlier move wins.
+            if x < best || (ARG && x == best && x < M::INF && k < arg) {
                 best = x;
+                arg = k;
             }
         }
-        best
+        (best, arg)
     }
 
     /// The key of a vertex at `(c, r)` with values `g` and `rhs`.
