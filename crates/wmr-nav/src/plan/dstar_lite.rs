@@ -64,7 +64,10 @@
 //!
 //! The state is one table of 8-byte words over `u32` cell indices, allocated as zeroed memory so
 //! that building a planner writes nothing and a search touches only the cells it reaches (see
-//! `plan::g_values`). A word is a consistent cell's g (= rhs), or a *fresh* cell's rhs with a
+//! `plan::g_values`). On maps at least 2048 cells wide the table is laid out in strips of 64
+//! columns rather than in the cost map's rows, so that the rows above and below a cell are 512
+//! bytes away, not a row's length, and a search's pages follow the area it covers (see
+//! `plan::layout`). A word is a consistent cell's g (= rhs), or a *fresh* cell's rhs with a
 //! flag (g infinite: the frontier, the only inconsistent kind a first plan makes), or the index
 //! of a record holding g, rhs and the key (a cell whose g is finite and wrong, after a change),
 //! kept in a table reused through a free list. The cost map keeps, beside each cell's level,
@@ -90,6 +93,7 @@
 //! - Li et al. 2016, Sect. 4, eq. (34) and Steps 1-4 (the paper's improved D\* Lite; its
 //!   wall-clearance costs live in the cost layer).
 
+use super::layout::{RowMajor, Strips, STRIPS_FROM};
 use super::metric::Metric;
 use super::{Plan, PlanError, PlanStats};
 use crate::cost::CostMap;
@@ -128,11 +132,13 @@ pub struct DStarLite {
     inner: Inner,
 }
 
-/// The planner on the map's arithmetic (see [`crate::cost::fixed`]).
+/// The planner on the map's arithmetic (see [`crate::cost::fixed`]) and in the layout of its
+/// width (see `plan::layout`; the rare `f64` planners keep the cost map's).
 #[derive(Debug, Clone)]
 enum Inner {
-    Fixed(Core<u64>),
-    Float(Core<f64>),
+    Fixed(Core<u64, RowMajor>),
+    FixedStrips(Core<u64, Strips>),
+    Float(Core<f64, RowMajor>),
 }
 
 /// Runs `$e` with `$p` bound to the planner's core, whichever its arithmetic.
@@ -140,6 +146,7 @@ macro_rules! with_core {
     ($self:expr, $p:ident => $e:expr) => {
         match $self {
             Inner::Fixed($p) => $e,
+            Inner::FixedStrips($p) => $e,
             Inner::Float($p) => $e,
         }
     };
@@ -161,10 +168,13 @@ impl DStarLite {
         }
         check(start, n, "start")?;
         check(goal, n, "goal")?;
-        let inner = if costs.uses_fixed_point() {
-            Inner::Fixed(Core::new(costs, start as u32, goal as u32))
+        let too_large = PlanError::TooLarge(n);
+        let inner = if costs.uses_fixed_point() && costs.width() >= STRIPS_FROM {
+            Inner::FixedStrips(Core::new(costs, start as u32, goal as u32).ok_or(too_large)?)
+        } else if costs.uses_fixed_point() {
+            Inner::Fixed(Core::new(costs, start as u32, goal as u32).ok_or(too_large)?)
         } else {
-            Inner::Float(Core::new(costs, start as u32, goal as u32))
+            Inner::Float(Core::new(costs, start as u32, goal as u32).ok_or(too_large)?)
         };
         Ok(Self { inner })
     }
@@ -200,12 +210,12 @@ impl DStarLite {
 
     /// The current start cell.
     pub fn start(&self) -> usize {
-        with_core!(&self.inner, p => p.start as usize)
+        with_core!(&self.inner, p => p.start_cell() as usize)
     }
 
     /// The goal cell.
     pub fn goal(&self) -> usize {
-        with_core!(&self.inner, p => p.goal as usize)
+        with_core!(&self.inner, p => p.goal_cell as usize)
     }
 
     /// The key modifier `km` (cell lengths).
@@ -216,7 +226,7 @@ impl DStarLite {
     /// Whether the planner searches with the exact fixed-point costs ([`crate::cost::fixed`]);
     /// false on maps whose penalty table does not fit them, which are searched in `f64`.
     pub fn uses_fixed_point(&self) -> bool {
-        matches!(self.inner, Inner::Fixed(_))
+        matches!(self.inner, Inner::Fixed(_) | Inner::FixedStrips(_))
     }
 
     /// Current g value of a cell (its estimated cost to the goal, cell lengths; infinite if
@@ -356,6 +366,33 @@ mod tests {
         assert!(p.move_start(9).is_err());
         assert!(p.update_cells(&[(3, LETHAL), (100, LETHAL)]).is_err());
         assert_eq!(p.costs().level(3), 0, "nothing applied on error");
+    }
+
+    /// Maps from [`STRIPS_FROM`] cells wide are searched in strips, narrower ones in the cost
+    /// map's layout; both find the octile distance on an open grid, and a wall's detour.
+    #[test]
+    fn the_layout_follows_the_width() {
+        for (w, strips) in [(STRIPS_FROM - 1, false), (STRIPS_FROM, true), (STRIPS_FROM + 70, true)]
+        {
+            let h = 5;
+            let mut m = CostMap::from_blocked(w, h, &vec![false; w * h]);
+            let (s, g) = (m.index(3, 2), m.index(w - 2, 1));
+            let open = m.octile(s, g);
+            let mut p = DStarLite::new(m.clone(), s, g).unwrap();
+            assert_eq!(matches!(p.inner, Inner::FixedStrips(_)), strips, "width {w}");
+            assert!(p.compute());
+            assert!((p.cost() - open).abs() < 1e-9, "width {w}");
+            // A wall across the map but for its bottom row, at a strip's first column.
+            let wall: Vec<(usize, u8)> = (0..h - 1).map(|r| (m.index(64, r), LETHAL)).collect();
+            p.update_cells(&wall).unwrap();
+            for &(i, l) in &wall {
+                m.set_level(i, l);
+            }
+            assert!(p.compute());
+            let a = crate::plan::astar(&m, s, g).unwrap().found.unwrap().1;
+            assert!((p.cost() - a).abs() < 1e-9, "width {w}: {} against A* {a}", p.cost());
+            assert!(m.path_cost(&p.path().unwrap()).is_some());
+        }
     }
 
     #[test]

@@ -21,8 +21,8 @@
 //! untouched pages, and only the cells a search reaches are ever written; building a planner on
 //! a large map costs no pass over it.
 
+use super::layout::Layout;
 use super::metric::Metric;
-use super::moves;
 use std::marker::PhantomData;
 
 /// The tag [`GValues::get_both`] gives a cell whose g is infinite and whose rhs is its value
@@ -68,15 +68,15 @@ impl<M: Metric> GValues<M> {
         self.stored[i as usize] = w ^ M::INF.to_bits();
     }
 
-    /// The words of the eight neighbours of cell `i`, in the order of
-    /// [`crate::cost::MOVES`], for a cell with a neighbour on every side on a map `w` cells wide
-    /// (see [`moves::window`]).
+    /// The words of the eight neighbours of cell `i` (in column `c`, with a neighbour on every
+    /// side), in the order of [`crate::cost::MOVES`], in a table laid out as `layout`.
     #[inline(always)]
-    pub(crate) fn around(&self, i: u32, w: u32) -> [u64; 8] {
-        moves::window(&self.stored, i, w).map(|x| x ^ M::INF.to_bits())
+    pub(crate) fn around<L: Layout>(&self, layout: &L, i: u32, c: u32) -> [u64; 8] {
+        layout.around(&self.stored, i, c).map(|x| x ^ M::INF.to_bits())
     }
 
     /// Number of cells.
+    #[cfg(test)]
     pub(crate) fn len(&self) -> usize {
         self.stored.len()
     }

@@ -14,6 +14,7 @@
 pub mod astar;
 pub mod dstar_lite;
 mod g_values;
+mod layout;
 mod metric;
 mod moves;
 mod open_list;

@@ -29,6 +29,10 @@ fn random_level(rng: &mut Rng) -> u8 {
 fn random_map(rng: &mut Rng) -> CostMap {
     let w = 3 + rng.below(38);
     let h = 3 + rng.below(38);
+    random_map_of(rng, w, h)
+}
+
+fn random_map_of(rng: &mut Rng, w: usize, h: usize) -> CostMap {
     let density = [0.0, 0.05, 0.15, 0.3, 0.45][rng.below(5)];
     let penalised = [0.0, 0.0, 0.2, 0.6][rng.below(4)];
     let mut levels: Vec<u8> = (0..w * h)
@@ -130,6 +134,10 @@ fn diagonal_sides(costs: &CostMap, path: &[usize]) -> Vec<usize> {
 fn run_case(seed: u64, steps: usize) {
     let mut rng = Rng::new(seed);
     let map = random_map(&mut rng);
+    run_on(map, rng, seed, steps);
+}
+
+fn run_on(map: CostMap, mut rng: Rng, seed: u64, steps: usize) {
     let n = map.len();
     let mut start = rng.below(n);
     let goal = rng.below(n);
@@ -202,6 +210,19 @@ fn run_case(seed: u64, steps: usize) {
 fn dstar_lite_matches_astar_after_random_changes() {
     for seed in 0..400 {
         run_case(seed, 40);
+    }
+}
+
+/// The same on maps wide enough for the planner's strip layout (2048 cells and more; see
+/// `plan::layout`), whose strips' edge columns, padded last strip and moves across strips the
+/// narrow maps above never reach. The walls and the changes are the narrow maps' ones.
+#[test]
+fn dstar_lite_matches_astar_after_random_changes_on_wide_maps() {
+    for seed in 0..60 {
+        let mut rng = Rng::new(1000 + seed);
+        let (w, h) = (2048 + rng.below(150), 3 + rng.below(10));
+        let map = random_map_of(&mut rng, w, h);
+        run_on(map, rng, seed, 40);
     }
 }
 

@@ -3,6 +3,7 @@
 
 use crate::cost::{CostMap, MOVES};
 use crate::plan::g_values::{GValues, FRESH};
+use crate::plan::layout::Layout;
 use crate::plan::metric::Metric;
 use crate::plan::moves;
 use crate::plan::open_list::Queue;
@@ -18,10 +19,13 @@ pub(super) struct Record<M: Metric> {
     pub key: M::Key,
 }
 
-/// D* Lite on one arithmetic.
+/// D* Lite on one arithmetic, in one layout of its tables.
 #[derive(Debug, Clone)]
-pub(crate) struct Core<M: Metric> {
+pub(crate) struct Core<M: Metric, L: Layout> {
     pub costs: CostMap,
+    /// The layout of the per-cell tables (see [`crate::plan::layout`]). The vertices of the
+    /// search (the open list's entries, the start, the goal) are indices in it.
+    pub layout: L,
     /// Per cell: a word (see [`crate::plan::g_values`]): consistent, fresh (g infinite, rhs the
     /// value) or a record's index.
     pub g: GValues<M>,
@@ -31,13 +35,17 @@ pub(crate) struct Core<M: Metric> {
     pub open: M::Queue,
     /// Number of inconsistent vertices.
     pub open_count: usize,
-    /// Index offset of each move.
+    /// The cost map's index offset of each move.
     pub off: [u32; 8],
+    /// Divides a cost-map index by the width.
     pub div: RowDivider,
+    /// The start and the goal (vertices: indices in the layout), and the goal's cost-map
+    /// index.
     pub start: u32,
     pub start_col: u32,
     pub start_row: u32,
     pub goal: u32,
+    pub goal_cell: u32,
     /// Start at the last synchronisation of `km`.
     pub last: u32,
     pub km: M,
@@ -56,12 +64,14 @@ pub(crate) struct Core<M: Metric> {
     pub stats: PlanStats,
 }
 
-impl<M: Metric> Core<M> {
-    /// A planner on `costs` (indices checked by the caller).
-    pub fn new(costs: CostMap, start: u32, goal: u32) -> Self {
-        let n = costs.len();
+impl<M: Metric, L: Layout> Core<M, L> {
+    /// A planner on `costs` from cell `start` to cell `goal` (cost-map indices, checked by the
+    /// caller), or `None` if its tables would have `u32::MAX` entries or more.
+    pub fn new(costs: CostMap, start: u32, goal: u32) -> Option<Self> {
+        let layout = L::new(costs.width(), costs.height())?;
         let mut p = Self {
-            g: GValues::new(n),
+            g: GValues::new(layout.len()),
+            layout,
             records: Vec::new(),
             free: Vec::new(),
             open: M::Queue::new(),
@@ -73,6 +83,7 @@ impl<M: Metric> Core<M> {
             start_col: 0,
             start_row: 0,
             goal: 0,
+            goal_cell: 0,
             last: 0,
             km: M::ZERO,
             found: false,
@@ -82,7 +93,7 @@ impl<M: Metric> Core<M> {
             stats: PlanStats::default(),
         };
         p.init(start, goal);
-        p
+        Some(p)
     }
 
     /// Forgets the search state (see `DStarLite::reset`).
@@ -95,10 +106,22 @@ impl<M: Metric> Core<M> {
         self.init(start, goal);
     }
 
+    /// The vertex (the index in the layout) of cost-map cell `i`.
+    pub fn vertex(&self, i: u32) -> u32 {
+        let (c, r) = self.div.coords(i);
+        self.layout.index(c, r)
+    }
+
+    /// The start's cost-map index.
+    pub fn start_cell(&self) -> u32 {
+        self.layout.cell(self.start, self.start_col, self.start_row)
+    }
+
     fn init(&mut self, start: u32, goal: u32) {
-        self.start = start;
-        self.last = start;
-        self.goal = goal;
+        self.start = self.vertex(start);
+        self.last = self.start;
+        self.goal = self.vertex(goal);
+        self.goal_cell = goal;
         (self.start_col, self.start_row) = self.div.coords(start);
         self.km = M::ZERO;
         self.found = false;
@@ -107,7 +130,7 @@ impl<M: Metric> Core<M> {
         self.exact_fresh = true;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let (c, r) = self.div.coords(goal);
-        self.set_rhs(goal, c, r, M::ZERO);
+        self.set_rhs(self.goal, c, r, M::ZERO);
     }
 
     /// Number of inconsistent vertices.
@@ -132,9 +155,9 @@ impl<M: Metric> Core<M> {
         }
     }
 
-    /// g value of cell `v`, `None` off the map.
+    /// g value of cost-map cell `v`, `None` off the map.
     pub fn try_g(&self, v: usize) -> Option<M> {
-        (v < self.g.len()).then(|| self.g_of(v as u32))
+        (v < self.costs.len()).then(|| self.g_of(self.vertex(v as u32)))
     }
 
     /// Bytes held by the buffers.
@@ -148,8 +171,9 @@ impl<M: Metric> Core<M> {
     }
 
     pub fn move_start(&mut self, new_start: u32) {
-        if new_start != self.start {
-            self.start = new_start;
+        let v = self.vertex(new_start);
+        if v != self.start {
+            self.start = v;
             (self.start_col, self.start_row) = self.div.coords(new_start);
             self.pending = true;
         }
@@ -180,9 +204,10 @@ impl<M: Metric> Core<M> {
         self.pending = true;
         self.exact_fresh = false;
         self.sync_km();
-        for v in affected {
-            if v != self.goal {
-                let (cv, rv) = self.div.coords(v);
+        for i in affected {
+            if i != self.goal_cell {
+                let (cv, rv) = self.div.coords(i);
+                let v = self.layout.index(cv, rv);
                 let r = self.compute_rhs(v, cv, rv);
                 self.set_rhs(v, cv, rv, r);
             }
@@ -210,19 +235,21 @@ impl<M: Metric> Core<M> {
         let room =
             (self.g_of(self.start).to_f64() as usize).saturating_add(1).min(self.costs.len());
         let mut path = Vec::with_capacity(room);
-        path.push(self.start as usize);
-        let mut steps: Vec<f64> = Vec::with_capacity(room);
         let mut cur = self.start;
-        let (mut col, mut row) = self.div.coords(cur);
+        let (mut col, mut row) = (self.start_col, self.start_row);
+        let mut cell = self.start_cell();
+        path.push(cell as usize);
+        let mut steps: Vec<f64> = Vec::with_capacity(room);
         while cur != self.goal {
             let (_, k) = self.best_successor::<true>(cur, col, row);
-            let next = if k < 8 { cur.wrapping_add(self.off[k]) } else { u32::MAX };
+            let next = if k < 8 { cur.wrapping_add(self.layout.offset(col, k)) } else { u32::MAX };
             if next == u32::MAX || self.g_of(next) >= self.g_of(cur) {
-                debug_assert!(false, "D* Lite path descent failed at cell {cur}");
+                debug_assert!(false, "D* Lite path descent failed at cell {cell}");
                 return None;
             }
-            path.push(next as usize);
-            steps.push(MOVES[k].2 + self.costs.penalty(next as usize));
+            cell = cell.wrapping_add(self.off[k]);
+            path.push(cell as usize);
+            steps.push(MOVES[k].2 + self.costs.penalty(cell as usize));
             (col, row) = moves::neighbour_coords(col, row, k);
             cur = next;
         }

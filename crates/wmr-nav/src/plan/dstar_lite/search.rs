@@ -17,6 +17,7 @@
 
 use super::core::{Core, Record};
 use crate::plan::g_values::{decode, is_record, may_lower, rhs_bits, FRESH};
+use crate::plan::layout::Layout;
 use crate::plan::metric::Metric;
 use crate::plan::moves::{inside, neighbour_coords, window};
 use crate::plan::open_list::Queue;
@@ -28,13 +29,13 @@ fn rhs_is_value(tag: u32) -> bool {
     tag.wrapping_add(1) <= 1
 }
 
-impl<M: Metric> Core<M> {
+impl<M: Metric, L: Layout> Core<M, L> {
     /// ComputeShortestPath (see `DStarLite::compute`).
     pub fn compute(&mut self) -> bool {
         let t0 = Instant::now();
         self.stats.computes += 1;
         self.pending = false;
-        let (start, goal) = (self.start as usize, self.goal as usize);
+        let (start, goal) = (self.start_cell() as usize, self.goal_cell as usize);
         if self.costs.is_blocked(start) || self.costs.is_blocked(goal) {
             self.found = false;
             self.finish(t0);
@@ -61,7 +62,7 @@ impl<M: Metric> Core<M> {
             if tag == 0 {
                 continue;
             }
-            let (cu, ru) = self.div.coords(u);
+            let (cu, ru) = self.layout.coords(u);
             if tag == FRESH {
                 if !self.exact_fresh || self.stale_keys {
                     let current = self.key_at(cu, ru, M::INF, val);
@@ -146,11 +147,12 @@ impl<M: Metric> Core<M> {
     /// then visited, in the order of the moves, as on the border.
     #[inline(always)]
     fn expand_overconsistent(&mut self, u: u32, cu: u32, ru: u32, gnew: M, tally: &mut Tally) {
-        let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mask = self.costs.moves(u as usize);
+        let uc = self.layout.cell(u, cu, ru) as usize;
+        let c_in = M::table(&self.costs)[self.costs.level(uc) as usize];
+        let mask = self.costs.moves(uc);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         if inside(cu, ru, w, h) {
-            let words = self.g.around(u, w);
+            let words = self.g.around(&self.layout, u, cu);
             let mut lower = 0u8;
             for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
                 // Added in the order of `compute_rhs` and of the test of
@@ -164,7 +166,16 @@ impl<M: Metric> Core<M> {
                 todo &= todo - 1;
                 let cand = M::STEP[k].add(c_in).add(gnew);
                 let (val, tag) = decode(words[k]);
-                self.relax(u, cu, ru, k, cand, val, tag, tally);
+                self.relax(
+                    u.wrapping_add(self.layout.offset(cu, k)),
+                    cu,
+                    ru,
+                    k,
+                    cand,
+                    val,
+                    tag,
+                    tally,
+                );
             }
             return;
         }
@@ -173,15 +184,16 @@ impl<M: Metric> Core<M> {
             let k = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             let cand = M::STEP[k].add(c_in).add(gnew);
-            let (val, tag) = self.g.get_both(u.wrapping_add(self.off[k]));
+            let s = u.wrapping_add(self.layout.offset(cu, k));
+            let (val, tag) = self.g.get_both(s);
             if rhs_is_value(tag) && cand >= val {
                 continue;
             }
-            self.relax(u, cu, ru, k, cand, val, tag, tally);
+            self.relax(s, cu, ru, k, cand, val, tag, tally);
         }
     }
 
-    /// The neighbour of `u` (at `(cu, ru)`) by move `k`, with value `val` and tag `tag`, may get
+    /// The neighbour `s` of `u` (at `(cu, ru)`) by move `k`, with value `val` and tag `tag`, may get
     /// the lower rhs `cand`: below its value if consistent or fresh (tested by the caller), or
     /// to be tested against its record. No test for the goal: its rhs is always 0 and a
     /// candidate at least 1, so it is never lowered here.
@@ -189,7 +201,7 @@ impl<M: Metric> Core<M> {
     #[inline(always)]
     fn relax(
         &mut self,
-        u: u32,
+        s: u32,
         cu: u32,
         ru: u32,
         k: usize,
@@ -198,7 +210,6 @@ impl<M: Metric> Core<M> {
         tag: u32,
         tally: &mut Tally,
     ) {
-        let s = u.wrapping_add(self.off[k]);
         if rhs_is_value(tag) {
             tally.updates += 1;
             let (cs, rs) = neighbour_coords(cu, ru, k);
@@ -238,12 +249,13 @@ impl<M: Metric> Core<M> {
     fn expand_underconsistent(&mut self, u: u32, tag: u32, cu: u32, ru: u32, gold: M, rhs: M) {
         self.free_record(u, tag, M::INF);
         self.set_rhs(u, cu, ru, rhs);
-        let c_in = M::table(&self.costs)[self.costs.level(u as usize) as usize];
-        let mask = self.costs.moves(u as usize);
+        let uc = self.layout.cell(u, cu, ru) as usize;
+        let c_in = M::table(&self.costs)[self.costs.level(uc) as usize];
+        let mask = self.costs.moves(uc);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         let mut todo = mask;
         if inside(cu, ru, w, h) {
-            let words = self.g.around(u, w);
+            let words = self.g.around(&self.layout, u, cu);
             let mut maybe = 0u8;
             for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
                 let cand = step.add(c_in).add(gold);
@@ -254,7 +266,7 @@ impl<M: Metric> Core<M> {
         while todo != 0 {
             let k = todo.trailing_zeros() as usize;
             todo &= todo - 1;
-            let s = u.wrapping_add(self.off[k]);
+            let s = u.wrapping_add(self.layout.offset(cu, k));
             // The goal's rhs (0) never equals a positive cost: it is never recomputed here.
             if self.rhs(s) == M::STEP[k].add(c_in).add(gold) {
                 let (cs, rs) = neighbour_coords(cu, ru, k);
@@ -367,14 +379,15 @@ impl<M: Metric> Core<M> {
     #[inline(always)]
     pub(super) fn best_successor<const ARG: bool>(&self, v: u32, cv: u32, rv: u32) -> (M, usize) {
         let table = M::table(&self.costs);
-        let mask = self.costs.moves(v as usize);
+        let vc = self.layout.cell(v, cv, rv);
+        let mask = self.costs.moves(vc as usize);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         let mut best = M::INF;
         let mut arg = 8;
         let mut todo = mask;
         if inside(cv, rv, w, h) {
-            let words = self.g.around(v, w);
-            let levels = window(self.costs.levels(), v, w);
+            let words = self.g.around(&self.layout, v, cv);
+            let levels = window(self.costs.levels(), vc, w);
             let mut records = 0u8;
             for k in 0..8 {
                 let word = words[k];
@@ -393,8 +406,9 @@ impl<M: Metric> Core<M> {
         while todo != 0 {
             let k = todo.trailing_zeros() as usize;
             todo &= todo - 1;
-            let j = v.wrapping_add(self.off[k]);
-            let x = M::STEP[k].add(table[self.costs.level(j as usize) as usize]).add(self.g_of(j));
+            let j = v.wrapping_add(self.layout.offset(cv, k));
+            let level = self.costs.level(vc.wrapping_add(self.off[k]) as usize);
+            let x = M::STEP[k].add(table[level as usize]).add(self.g_of(j));
             // A recorded neighbour comes after the others: on a tie, the earlier move wins.
             if x < best || (ARG && x == best && x < M::INF && k < arg) {
                 best = x;
@@ -414,7 +428,7 @@ impl<M: Metric> Core<M> {
     /// Advances km for a start that moved since the last synchronisation; rekeys if km is large.
     pub(super) fn sync_km(&mut self) {
         if self.last != self.start {
-            let (lc, lr) = self.div.coords(self.last);
+            let (lc, lr) = self.layout.coords(self.last);
             self.km =
                 self.km.add(M::octile(lc.abs_diff(self.start_col), lr.abs_diff(self.start_row)));
             self.last = self.start;
@@ -433,14 +447,18 @@ impl<M: Metric> Core<M> {
         let mut cells = Vec::with_capacity(self.open.len());
         self.open.drain_cells(&mut cells);
         self.exact_fresh = true;
-        cells.sort_unstable();
+        // In the order of the cells on the cost map (the order of the entries among equal keys).
+        cells.sort_unstable_by_key(|&v| {
+            let (c, r) = self.layout.coords(v);
+            self.layout.cell(v, c, r)
+        });
         cells.dedup();
         for v in cells {
             let (val, tag) = self.g.get_both(v);
             if tag == 0 {
                 continue;
             }
-            let (c, r) = self.div.coords(v);
+            let (c, r) = self.layout.coords(v);
             let key = if tag == FRESH {
                 self.key_at(c, r, M::INF, val)
             } else {
