@@ -15,8 +15,8 @@
 //! Strips cost a few instructions per expansion (the coordinates from a strip index, the cost
 //! map's index from the coordinates, the offsets at a strip's edge columns: 6 % more on
 //! `Berlin_1_256`, counted with callgrind). Measured with strips on every map, the time per
-//! expansion fell by 15-30 % on the benchmark's building maps 2048 cells wide and more (4 to 17
-//! million cells) and rose by 2-7 % on the maps up to 1200 cells wide, whence the threshold (see
+//! expansion fell by 14-32 % on the benchmark's building maps 2048 cells wide and more (4 to 17
+//! million cells) and rose by 2-10 % on the maps up to 1200 cells wide, whence the threshold (see
 //! docs/planner-performance.md).
 
 use super::moves;
