@@ -369,7 +369,8 @@ mod tests {
     }
 
     /// Maps from [`STRIPS_FROM`] cells wide are searched in strips, narrower ones in the cost
-    /// map's layout; both find the octile distance on an open grid, and a wall's detour.
+    /// map's layout; both find the octile distance on an open grid, a wall's detour, and after
+    /// a reset the path between two other cells.
     #[test]
     fn the_layout_follows_the_width() {
         for (w, strips) in [(STRIPS_FROM - 1, false), (STRIPS_FROM, true), (STRIPS_FROM + 70, true)]
@@ -392,6 +393,13 @@ mod tests {
             let a = crate::plan::astar(&m, s, g).unwrap().found.unwrap().1;
             assert!((p.cost() - a).abs() < 1e-9, "width {w}: {} against A* {a}", p.cost());
             assert!(m.path_cost(&p.path().unwrap()).is_some());
+            // Planned anew between other cells, across the last strip's padding.
+            let (s2, g2) = (m.index(w - 1, 4), m.index(0, 0));
+            p.reset(s2, g2).unwrap();
+            assert!(p.compute());
+            assert_eq!((p.start(), p.goal()), (s2, g2));
+            let a = crate::plan::astar(&m, s2, g2).unwrap().found.unwrap().1;
+            assert!((p.cost() - a).abs() < 1e-9, "width {w} after a reset");
         }
     }
 
