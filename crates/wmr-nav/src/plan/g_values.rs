@@ -71,8 +71,8 @@ impl<M: Metric> GValues<M> {
     /// The words of the eight neighbours of cell `i` (in column `c`, with a neighbour on every
     /// side), in the order of [`crate::cost::MOVES`], in a table laid out as `layout`.
     #[inline(always)]
-    pub(crate) fn around<L: Layout>(&self, layout: &L, i: u32, c: u32) -> [u64; 8] {
-        layout.around(&self.stored, i, c).map(|x| x ^ M::INF.to_bits())
+    pub(crate) fn around<L: Layout>(&self, layout: &L, i: u32, c: u32, w: u32) -> [u64; 8] {
+        layout.around(&self.stored, i, c, w).map(|x| x ^ M::INF.to_bits())
     }
 
     /// Number of cells.

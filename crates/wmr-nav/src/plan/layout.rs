@@ -44,8 +44,8 @@ pub(crate) trait Layout: Clone + Debug + Sized {
     /// allowed move).
     fn offset(&self, c: u32, k: usize) -> u32;
     /// The entries of the eight neighbours of index `i`, a cell in column `c` with a neighbour
-    /// on every side, in the order of [`MOVES`].
-    fn around<T: Copy>(&self, table: &[T], i: u32, c: u32) -> [T; 8];
+    /// on every side on a map `w` cells wide, in the order of [`MOVES`].
+    fn around<T: Copy>(&self, table: &[T], i: u32, c: u32, w: u32) -> [T; 8];
 }
 
 /// The cost map's own layout.
@@ -94,8 +94,8 @@ impl Layout for RowMajor {
 
     /// Three rows of three (see [`moves::window`]).
     #[inline(always)]
-    fn around<T: Copy>(&self, table: &[T], i: u32, _c: u32) -> [T; 8] {
-        moves::window(table, i, self.width)
+    fn around<T: Copy>(&self, table: &[T], i: u32, _c: u32, w: u32) -> [T; 8] {
+        moves::window(table, i, w)
     }
 }
 
@@ -199,7 +199,7 @@ impl Layout for Strips {
     /// In a strip's inner columns three rows of three (see [`moves::window`]), at its edges
     /// eight reads.
     #[inline(always)]
-    fn around<T: Copy>(&self, table: &[T], i: u32, c: u32) -> [T; 8] {
+    fn around<T: Copy>(&self, table: &[T], i: u32, c: u32, _w: u32) -> [T; 8] {
         if (c % STRIP).wrapping_sub(1) < STRIP - 2 {
             moves::window(table, i, STRIP)
         } else {
@@ -239,7 +239,7 @@ mod tests {
                 }
             }
             if c > 0 && r > 0 && (c as usize) + 1 < w && (r as usize) + 1 < h {
-                let got = s.around(&cell_of, x, c);
+                let got = s.around(&cell_of, x, c, w as u32);
                 let want: Vec<usize> = (0..8).map(|k| m.neighbor(i, k).unwrap()).collect();
                 assert_eq!(got.to_vec(), want, "{w}x{h} cell ({c}, {r})");
             }

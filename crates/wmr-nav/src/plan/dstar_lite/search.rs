@@ -152,7 +152,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
         let mask = self.costs.moves(uc);
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         if inside(cu, ru, w, h) {
-            let words = self.g.around(&self.layout, u, cu);
+            let words = self.g.around(&self.layout, u, cu, w);
             let mut lower = 0u8;
             for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
                 // Added in the order of `compute_rhs` and of the test of
@@ -255,7 +255,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
         let (w, h) = (self.costs.width() as u32, self.costs.height() as u32);
         let mut todo = mask;
         if inside(cu, ru, w, h) {
-            let words = self.g.around(&self.layout, u, cu);
+            let words = self.g.around(&self.layout, u, cu, w);
             let mut maybe = 0u8;
             for (k, (&word, step)) in words.iter().zip(M::STEP).enumerate() {
                 let cand = step.add(c_in).add(gold);
@@ -386,7 +386,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
         let mut arg = 8;
         let mut todo = mask;
         if inside(cv, rv, w, h) {
-            let words = self.g.around(&self.layout, v, cv);
+            let words = self.g.around(&self.layout, v, cv, w);
             let levels = window(self.costs.levels(), vc, w);
             let mut records = 0u8;
             for k in 0..8 {
