@@ -215,7 +215,7 @@ impl DStarLite {
 
     /// The goal cell.
     pub fn goal(&self) -> usize {
-        with_core!(&self.inner, p => p.goal_cell as usize)
+        with_core!(&self.inner, p => p.goal_cell() as usize)
     }
 
     /// The key modifier `km` (cell lengths).

@@ -3,11 +3,10 @@
 
 use crate::cost::{CostMap, MOVES};
 use crate::plan::g_values::{GValues, FRESH};
-use crate::plan::layout::Layout;
+use crate::plan::layout::{Layout, RowMajor};
 use crate::plan::metric::Metric;
 use crate::plan::moves;
 use crate::plan::open_list::Queue;
-use crate::plan::row_divider::RowDivider;
 use crate::plan::PlanStats;
 
 /// An inconsistent vertex whose g is finite: its g and rhs values and the key of its newest
@@ -35,17 +34,13 @@ pub(crate) struct Core<M: Metric, L: Layout> {
     pub open: M::Queue,
     /// Number of inconsistent vertices.
     pub open_count: usize,
-    /// The cost map's index offset of each move.
-    pub off: [u32; 8],
-    /// Divides a cost-map index by the width.
-    pub div: RowDivider,
-    /// The start and the goal (vertices: indices in the layout), and the goal's cost-map
-    /// index.
+    /// The cost map's own layout: its indices' coordinates and its moves' offsets.
+    pub grid: RowMajor,
+    /// The start and the goal (vertices: indices in the layout).
     pub start: u32,
     pub start_col: u32,
     pub start_row: u32,
     pub goal: u32,
-    pub goal_cell: u32,
     /// Start at the last synchronisation of `km`.
     pub last: u32,
     pub km: M,
@@ -69,6 +64,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
     /// caller), or `None` if its tables would have `u32::MAX` entries or more.
     pub fn new(costs: CostMap, start: u32, goal: u32) -> Option<Self> {
         let layout = L::new(costs.width(), costs.height())?;
+        let grid = RowMajor::new(costs.width(), costs.height())?;
         let mut p = Self {
             g: GValues::new(layout.len()),
             layout,
@@ -76,14 +72,12 @@ impl<M: Metric, L: Layout> Core<M, L> {
             free: Vec::new(),
             open: M::Queue::new(),
             open_count: 0,
-            off: moves::offsets(costs.width()),
-            div: RowDivider::new(costs.width().max(1) as u32),
+            grid,
             costs,
             start: 0,
             start_col: 0,
             start_row: 0,
             goal: 0,
-            goal_cell: 0,
             last: 0,
             km: M::ZERO,
             found: false,
@@ -108,7 +102,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
 
     /// The vertex (the index in the layout) of cost-map cell `i`.
     pub fn vertex(&self, i: u32) -> u32 {
-        let (c, r) = self.div.coords(i);
+        let (c, r) = self.grid.coords(i);
         self.layout.index(c, r)
     }
 
@@ -117,19 +111,24 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.layout.cell(self.start, self.start_col, self.start_row)
     }
 
+    /// The goal's cost-map index.
+    pub fn goal_cell(&self) -> u32 {
+        let (c, r) = self.layout.coords(self.goal);
+        self.layout.cell(self.goal, c, r)
+    }
+
     fn init(&mut self, start: u32, goal: u32) {
         self.start = self.vertex(start);
         self.last = self.start;
         self.goal = self.vertex(goal);
-        self.goal_cell = goal;
-        (self.start_col, self.start_row) = self.div.coords(start);
+        (self.start_col, self.start_row) = self.grid.coords(start);
         self.km = M::ZERO;
         self.found = false;
         self.pending = true;
         self.stale_keys = false;
         self.exact_fresh = true;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
-        let (c, r) = self.div.coords(goal);
+        let (c, r) = self.grid.coords(goal);
         self.set_rhs(self.goal, c, r, M::ZERO);
     }
 
@@ -174,7 +173,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
         let v = self.vertex(new_start);
         if v != self.start {
             self.start = v;
-            (self.start_col, self.start_row) = self.div.coords(new_start);
+            (self.start_col, self.start_row) = self.grid.coords(new_start);
             self.pending = true;
         }
     }
@@ -204,9 +203,10 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.pending = true;
         self.exact_fresh = false;
         self.sync_km();
+        let goal = self.goal_cell();
         for i in affected {
-            if i != self.goal_cell {
-                let (cv, rv) = self.div.coords(i);
+            if i != goal {
+                let (cv, rv) = self.grid.coords(i);
                 let v = self.layout.index(cv, rv);
                 let r = self.compute_rhs(v, cv, rv);
                 self.set_rhs(v, cv, rv, r);
@@ -247,7 +247,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
                 debug_assert!(false, "D* Lite path descent failed at cell {cell}");
                 return None;
             }
-            cell = cell.wrapping_add(self.off[k]);
+            cell = cell.wrapping_add(self.grid.offset(col, k));
             path.push(cell as usize);
             steps.push(MOVES[k].2 + self.costs.penalty(cell as usize));
             (col, row) = moves::neighbour_coords(col, row, k);

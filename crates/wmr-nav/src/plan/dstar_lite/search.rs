@@ -35,7 +35,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
         let t0 = Instant::now();
         self.stats.computes += 1;
         self.pending = false;
-        let (start, goal) = (self.start_cell() as usize, self.goal_cell as usize);
+        let (start, goal) = (self.start_cell() as usize, self.goal_cell() as usize);
         if self.costs.is_blocked(start) || self.costs.is_blocked(goal) {
             self.found = false;
             self.finish(t0);
@@ -407,7 +407,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
             let k = todo.trailing_zeros() as usize;
             todo &= todo - 1;
             let j = v.wrapping_add(self.layout.offset(cv, k));
-            let level = self.costs.level(vc.wrapping_add(self.off[k]) as usize);
+            let level = self.costs.level(vc.wrapping_add(self.grid.offset(cv, k)) as usize);
             let x = M::STEP[k].add(table[level as usize]).add(self.g_of(j));
             // A recorded neighbour comes after the others: on a tie, the earlier move wins.
             if x < best || (ARG && x == best && x < M::INF && k < arg) {
