@@ -121,7 +121,10 @@ impl RadixQueue {
             // `filled` is not 0: below 64 (the mask drops the bounds check).
             let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
             let mut moving = std::mem::take(&mut self.buckets[b]);
-            let last = moving.iter().map(|e| e.key).min().unwrap_or(self.last);
+            // The bucket is not empty (its bit is set): the fold's start never stands. `u64::min`
+            // is a conditional move; `Iterator::min` compared with a branch, mispredicted about
+            // once per redistribution.
+            let last = moving.iter().fold(u64::MAX, |m, e| m.min(e.key));
             self.last = last;
             // `last`, the bit set and the buckets' address in locals: the loop's only stores are
             // the entries and the buckets' lengths, and it reads nothing else of the queue.
