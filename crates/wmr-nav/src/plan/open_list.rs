@@ -120,6 +120,14 @@ impl RadixQueue {
             }
             // `filled` is not 0: below 64 (the mask drops the bounds check).
             let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
+            if self.buckets[b].len() == 1 {
+                // A lone entry is the minimum: its bucket and the empty bucket 0 trade places,
+                // and no entry moves.
+                self.last = self.buckets[b][0].key;
+                self.buckets.swap(0, b);
+                self.filled ^= (1 << b) | 1;
+                return true;
+            }
             let mut moving = std::mem::take(&mut self.buckets[b]);
             // The bucket is not empty (its bit is set): the fold's start never stands. `u64::min`
             // is a conditional move; `Iterator::min` compared with a branch, mispredicted about
