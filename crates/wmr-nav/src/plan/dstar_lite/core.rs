@@ -223,45 +223,77 @@ impl<M: Metric, L: Layout> Core<M, L> {
         }
     }
 
-    /// The path by greedy descent and its cost in `f64` cell lengths, the moves' costs summed
-    /// from the goal back to the start (the order in which D* Lite adds them up into g values, so
-    /// that with `f64` costs this is the start's g value); see `DStarLite::path`.
-    pub fn path_and_cost(&self) -> Option<(Vec<usize>, f64)> {
+    /// The greedy descent from the start to the goal: `step(cell, k)` for every move, with the
+    /// cost-map cell it enters and the move's index in [`MOVES`]; false (nothing stepped) if no
+    /// path is known or changes are pending, or if the descent fails (see `DStarLite::path`).
+    #[inline(always)]
+    fn descend(&self, mut step: impl FnMut(u32, usize)) -> bool {
         if self.start_value().order(M::INF).is_ge() {
-            return None;
+            return false;
         }
-        // Every move costs at least one cell length: the path has at most g(start) + 1 cells
-        // (room for them at once, not by doubling).
-        let room =
-            (self.g_of(self.start).to_f64() as usize).saturating_add(1).min(self.costs.len());
-        let mut path = Vec::with_capacity(room);
         let mut cur = self.start;
         let (mut col, mut row) = (self.start_col, self.start_row);
         let mut cell = self.start_cell();
-        path.push(cell as usize);
-        let mut steps: Vec<f64> = Vec::with_capacity(room);
         while cur != self.goal {
             let (_, k) = self.best_successor::<true>(cur, col, row);
             let next = if k < 8 { cur.wrapping_add(self.layout.offset(col, k)) } else { u32::MAX };
             if next == u32::MAX || self.g_of(next) >= self.g_of(cur) {
                 debug_assert!(false, "D* Lite path descent failed at cell {cell}");
-                return None;
+                return false;
             }
             cell = cell.wrapping_add(self.grid.offset(col, k));
-            path.push(cell as usize);
-            steps.push(MOVES[k].2 + self.costs.penalty(cell as usize));
+            step(cell, k);
             (col, row) = moves::neighbour_coords(col, row, k);
             cur = next;
         }
-        let cost = steps.iter().rev().fold(0.0, |acc, &s| s + acc);
-        Some((path, cost))
+        true
+    }
+
+    /// Moves a path has at most: every move costs at least one cell length, so g(start) (room
+    /// for the callers' vectors at once, not by doubling).
+    fn room(&self) -> usize {
+        (self.g_of(self.start).to_f64() as usize).min(self.costs.len())
+    }
+
+    /// The cost of a move `k` into cost-map cell `cell`, `f64` cell lengths.
+    #[inline(always)]
+    fn step_cost(&self, cell: u32, k: usize) -> f64 {
+        MOVES[k].2 + self.costs.penalty(cell as usize)
+    }
+
+    /// The moves' costs summed from the goal back to the start (the order in which D* Lite adds
+    /// them up into g values, so that with `f64` costs this is the start's g value).
+    fn sum_back(steps: &[f64]) -> f64 {
+        steps.iter().rev().fold(0.0, |acc, &s| s + acc)
+    }
+
+    /// The path by greedy descent and its cost in `f64` cell lengths (see [`Core::sum_back`]);
+    /// see `DStarLite::path`.
+    pub fn path_and_cost(&self) -> Option<(Vec<usize>, f64)> {
+        let mut path = Vec::with_capacity(self.room().saturating_add(1));
+        let mut steps: Vec<f64> = Vec::with_capacity(self.room());
+        path.push(self.start_cell() as usize);
+        self.descend(|cell, k| {
+            path.push(cell as usize);
+            steps.push(self.step_cost(cell, k));
+        })
+        .then(|| (path, Self::sum_back(&steps)))
     }
 
     pub fn path(&self) -> Option<Vec<usize>> {
-        self.path_and_cost().map(|(p, _)| p)
+        let mut path = Vec::with_capacity(self.room().saturating_add(1));
+        path.push(self.start_cell() as usize);
+        self.descend(|cell, _| path.push(cell as usize)).then_some(path)
     }
 
+    /// The cost of [`Core::path`] without building it: only the moves' costs are kept, to be
+    /// summed in the order of [`Core::path_and_cost`].
     pub fn cost(&self) -> f64 {
-        self.path_and_cost().map_or(f64::INFINITY, |(_, c)| c)
+        let mut steps: Vec<f64> = Vec::with_capacity(self.room());
+        if self.descend(|cell, k| steps.push(self.step_cost(cell, k))) {
+            Self::sum_back(&steps)
+        } else {
+            f64::INFINITY
+        }
     }
 }
