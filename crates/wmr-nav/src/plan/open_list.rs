@@ -121,10 +121,18 @@ impl RadixQueue {
             // `filled` is not 0: below 64 (the mask drops the bounds check).
             let b = self.filled.trailing_zeros() as usize & (BUCKETS - 1);
             if self.buckets[b].len() == 1 {
-                // A lone entry is the minimum: its bucket and the empty bucket 0 trade places,
-                // and no entry moves.
-                self.last = self.buckets[b][0].key;
-                self.buckets.swap(0, b);
+                // A lone entry is the minimum: it goes down to bucket 0 with no scan and no
+                // loop. (The buckets keep their capacities: trading the two buckets' vectors
+                // would leave this bucket with bucket 0's room, often none.)
+                let e = self.buckets[b][0];
+                self.buckets[b].clear();
+                self.last = e.key;
+                let v = &mut self.buckets[0];
+                if v.len() < v.capacity() {
+                    v.push(e);
+                } else {
+                    grow_and_push(v, e.key, e.cell);
+                }
                 self.filled ^= (1 << b) | 1;
                 return true;
             }
