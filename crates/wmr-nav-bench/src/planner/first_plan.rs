@@ -1,6 +1,6 @@
-//! (a) First plans: our D* Lite (construction and first `compute`) and our A*, each against
-//! `pathfinding`'s A* on the same grid and costs, over the sampled scenarios of a map; and (c) the
-//! memory D* Lite allocates for the longest of them.
+//! (a) First plans: our D* Lite (construction, first `compute`, the path and its cost) and our
+//! A*, each against `pathfinding`'s A* on the same grid and costs, over the sampled scenarios of
+//! a map; and (c) the memory D* Lite allocates for the longest of them.
 
 use super::cases::MapCase;
 use super::peer;
@@ -55,13 +55,14 @@ pub(crate) fn first_plan(
     for &i in picks {
         let sc = &case.scens[i];
         let (s, g) = (costs.index(sc.start.0, sc.start.1), costs.index(sc.goal.0, sc.goal.1));
-        // D* Lite: construction (the cost map is moved in; cloned outside the timing) + compute.
+        // D* Lite: construction (the cost map is moved in; cloned outside the timing), compute
+        // and the path with its cost, as A* and `pathfinding` give theirs.
         let mut clones: Vec<CostMap> = (0..reps.max(1)).map(|_| costs.clone()).collect();
         let ((d_cost, d_exp, d_compute), d_t) = time_min(reps, || {
             let mut p = DStarLite::new(clones.pop().expect("one clone per rep"), s, g)
                 .expect("scenario on the map");
-            let found = p.compute();
-            (found.then(|| p.cost()), p.stats().expansions, p.stats().last_compute)
+            let plan = p.plan();
+            (plan.map(|q| q.cost), p.stats().expansions, p.stats().last_compute)
         });
         fp.dstar_compute_s += d_compute.as_secs_f64();
         let (a, a_t) = time_min(reps, || astar(costs, s, g).expect("scenario on the map"));

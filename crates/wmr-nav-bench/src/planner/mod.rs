@@ -1,10 +1,10 @@
 //! The planner benchmark, side by side with the baselines.
 //!
-//! (a) **First plan**: our D* Lite (construction + first `compute`) and our A*, each against
-//! `pathfinding::directed::astar::astar` on the same grid and costs, over a seeded sample of
-//! scenarios of every Moving AI map found (plus each map's longest scenario), the built-in floor
-//! and a real building map (band costs, seeded pairs); all three costs must agree (and match the
-//! `.scen` optimal length).
+//! (a) **First plan**: our D* Lite (construction, first `compute` and the path with its cost) and
+//! our A*, each against `pathfinding::directed::astar::astar` on the same grid and costs (all
+//! three give the path and its cost), over a seeded sample of scenarios of every Moving AI map
+//! found (plus each map's longest scenario), the built-in floor and a real building map (band
+//! costs, seeded pairs); all three costs must agree (and match the `.scen` optimal length).
 //!
 //! (b) **Navigation with replanning**: the robot moves one cell at a time
 //! along its current path and senses the true map within 10 cells. (b1) freespace assumption: it
