@@ -1,7 +1,7 @@
 //! A replanning run: the robot moves one cell at a time along D* Lite's current path and senses
 //! the true map within [`SENSE_RADIUS`] cells; after every sensed change D* Lite replans
-//! incrementally (`move_start`, `update_cells`, `compute`) and, if asked, A* replans from scratch
-//! on the same knowledge as the oracle. The run's events (where the robot was, what it found
+//! incrementally (`move_start`, `update_cells`, `compute` and the new path) and, if asked, A*
+//! replans from scratch on the same knowledge as the oracle. The run's events (where the robot was, what it found
 //! blocked) are what the external peer replays.
 
 use crate::stats::same_cost;
@@ -30,6 +30,11 @@ pub(crate) struct Replay {
     /// first (the replans proper), and their expansions.
     pub(crate) replan_compute_s: f64,
     pub(crate) replan_exp: u64,
+    /// D* Lite's time of each replan (`move_start`, `update_cells` and `compute`; the first plan
+    /// excluded), ms.
+    pub(crate) dstar_replan_ms: Vec<f64>,
+    /// Repeated A*'s time of each replan (the first plan excluded), ms; empty without A*.
+    pub(crate) astar_replan_ms: Vec<f64>,
     pub(crate) astar_s: f64,
     pub(crate) dstar_exp: u64,
     pub(crate) astar_exp: u64,
@@ -96,8 +101,7 @@ pub(crate) fn replay(
         let blocked = sense(truth, planner.costs(), robot, &offsets);
         if res.events.is_empty() || !blocked.is_empty() {
             let changes: Vec<(usize, u8)> = blocked.iter().map(|&i| (i, truth.level(i))).collect();
-            replan(&mut planner, &mut res, robot, g, &changes, with_astar);
-            match planner.path() {
+            match replan(&mut planner, &mut res, robot, g, &changes, with_astar) {
                 Some(p) => {
                     path = p;
                     at = 0;
@@ -116,7 +120,8 @@ pub(crate) fn replay(
     res
 }
 
-/// One plan of a run: D* Lite's incremental replan (timed), the A* oracle (timed), the event.
+/// One plan of a run: D* Lite's incremental replan up to its new path (timed, as A*'s search
+/// and path are), the A* oracle (timed), the event; D* Lite's path, `None` if it found none.
 fn replan(
     planner: &mut DStarLite,
     res: &mut Replay,
@@ -124,26 +129,32 @@ fn replan(
     g: usize,
     changes: &[(usize, u8)],
     with_astar: bool,
-) {
+) -> Option<Vec<usize>> {
     let before = *planner.stats();
     let t = Instant::now();
     planner.move_start(robot).expect("on the map");
     planner.update_cells(changes).expect("on the map");
-    let found = planner.compute();
-    res.dstar_s += t.elapsed().as_secs_f64();
+    let plan = planner.plan();
+    let dt = t.elapsed().as_secs_f64();
+    res.dstar_s += dt;
     let exp = planner.stats().expansions - before.expansions;
     res.dstar_exp += exp;
     if res.replans > 0 {
+        res.dstar_replan_ms.push(dt * 1e3);
         res.replan_exp += exp;
         res.replan_compute_s +=
             (planner.stats().total_compute - before.total_compute).as_secs_f64();
     }
     res.replans += 1;
-    let d_cost = found.then(|| planner.cost());
+    let d_cost = plan.as_ref().map(|q| q.cost);
     if with_astar {
         let t = Instant::now();
         let a = astar(planner.costs(), robot, g).expect("on the map");
-        res.astar_s += t.elapsed().as_secs_f64();
+        let dt = t.elapsed().as_secs_f64();
+        res.astar_s += dt;
+        if res.replans > 1 {
+            res.astar_replan_ms.push(dt * 1e3);
+        }
         res.astar_exp += a.expansions;
         if !same_cost(d_cost, a.found.as_ref().map(|(_, c)| *c)) {
             res.disagreements += 1;
@@ -154,4 +165,5 @@ fn replan(
         robot,
         blocked: changes.iter().filter(|c| c.1 == LETHAL).map(|c| c.0).collect(),
     });
+    plan.map(|q| q.cells)
 }

@@ -146,12 +146,40 @@ pub struct ReplanningRun {
     pub dstar_expansions: u64,
     /// Repeated A*'s expansions, summed.
     pub astar_expansions: u64,
+    /// D* Lite's time per replan (`move_start`, `update_cells` and `compute`; the first plan
+    /// excluded): what a robot waits for a new path after it sensed a change.
+    pub dstar_replan_ms: Latency,
+    /// Repeated A*'s time per replan (the first plan excluded).
+    pub astar_replan_ms: Latency,
     /// `dstar_ms / astar_ms`.
     pub time_ratio: f64,
     /// `dstar_expansions / astar_expansions`.
     pub expansion_ratio: f64,
     /// Plans where D* Lite's and A*'s costs disagree.
     pub cost_disagreements: usize,
+}
+
+/// The distribution of the times of a run's replans, ms (NaN when there was no replan).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Latency {
+    /// Median.
+    pub median: f64,
+    /// 95th percentile (nearest rank: the smallest time with at least 95 % of the replans at or
+    /// below it).
+    pub p95: f64,
+    /// The longest.
+    pub max: f64,
+}
+
+impl Latency {
+    /// The distribution of `ms`.
+    pub(crate) fn of(ms: &[f64]) -> Self {
+        Self {
+            median: crate::sweep::stats::median(ms),
+            p95: crate::sweep::stats::p95(ms),
+            max: ms.iter().copied().fold(f64::NAN, f64::max),
+        }
+    }
 }
 
 /// The external incremental peer on one replanning run.
@@ -186,4 +214,19 @@ pub struct PeerRow {
     pub peer_replans_cost_above_ours: usize,
     /// Plans where the peer found no path and we did.
     pub peer_replans_no_path: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Latency;
+
+    #[test]
+    fn latency_by_hand() {
+        let l = Latency::of(&[3.0, 1.0, 2.0, 10.0]);
+        assert_eq!((l.median, l.p95, l.max), (2.5, 10.0, 10.0));
+        let l = Latency::of(&(1..=100).map(f64::from).collect::<Vec<_>>());
+        assert_eq!((l.median, l.p95, l.max), (50.5, 95.0, 100.0));
+        let l = Latency::of(&[]);
+        assert!(l.median.is_nan() && l.p95.is_nan() && l.max.is_nan());
+    }
 }

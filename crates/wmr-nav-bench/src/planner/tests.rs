@@ -207,9 +207,11 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
         [
             "astar_expansions",
             "astar_ms",
+            "astar_replan_ms",
             "cost_disagreements",
             "dstar_expansions",
             "dstar_ms",
+            "dstar_replan_ms",
             "expansion_ratio",
             "ns_per_expansion",
             "reached_goal",
@@ -219,6 +221,19 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
             "time_ratio",
         ]
     );
+    assert_eq!(
+        keys(&v["maps"][0]["navigation_known_map"]["dstar_replan_ms"]),
+        ["max", "median", "p95"]
+    );
+    // The times of the replans: ordered, and within the run's total.
+    for run in [&report.maps[0].navigation_freespace, &report.maps[0].navigation_known_map] {
+        let run = run.as_ref().expect("the floor's replanning runs ran");
+        for (lat, total) in
+            [(run.dstar_replan_ms, run.dstar_ms), (run.astar_replan_ms, run.astar_ms)]
+        {
+            assert!(lat.median <= lat.p95 && lat.p95 <= lat.max && lat.max <= total, "{lat:?}");
+        }
+    }
     assert_eq!(
         keys(&v["maps"][0]["longest"]),
         [

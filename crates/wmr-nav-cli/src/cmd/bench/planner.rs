@@ -181,7 +181,7 @@ fn error_chain(e: &dyn std::error::Error) -> String {
 
 fn print_header(reps: usize) -> anyhow::Result<()> {
     outln!(
-        "first plan: D* Lite (new + compute), our A*, pathfinding::astar; sums over the sampled scenarios (best of {reps})\n\
+        "first plan: D* Lite (new + compute + path), our A*, pathfinding::astar; sums over the sampled scenarios (best of {reps})\n\
          navigation: replans, D* Lite / repeated A* time and expansions, goal reached\n"
     );
     outln!(
@@ -261,6 +261,21 @@ fn print_summary(r: &PlannerReport) -> anyhow::Result<()> {
         "D* Lite: {:.1} ns per expansion in first plans, {:.1} in replanning (compute only; each run's first plan excluded), {:.2} bytes per cell on the largest map (peak of all allocations, cost map included)",
         r.ns_per_expansion, r.ns_per_expansion_replanning, r.bytes_per_cell
     );
+    for setup in Setup::ALL {
+        // The run whose replans took longest at the 95th percentile.
+        let worst = r
+            .maps
+            .iter()
+            .filter_map(|m| m.replanning(setup).map(|run| (m, run)))
+            .max_by(|a, b| a.1.dstar_replan_ms.p95.total_cmp(&b.1.dstar_replan_ms.p95));
+        if let Some((m, run)) = worst {
+            let (d, a) = (run.dstar_replan_ms, run.astar_replan_ms);
+            outln!(
+                "time per replan ({setup}), slowest run ({}, {} replans): D* Lite median {:.3} ms, p95 {:.3}, max {:.3}; repeated A* median {:.3}, p95 {:.3}, max {:.3}",
+                m.map, run.replans.saturating_sub(1), d.median, d.p95, d.max, a.median, a.p95, a.max
+            );
+        }
+    }
     if let Some(ms) = r.berlin_0_1024_longest_ms {
         outln!("longest scenario of Berlin_0_1024: {ms:.1} ms");
     }
@@ -285,7 +300,7 @@ fn scaling_figure(rows: &[ScalingRow]) -> XyPlot {
     let times =
         |f: fn(&ScalingRow) -> f64| rows.iter().map(|r| (r.cells, f(r))).collect::<Vec<_>>();
     let planners = [
-        ("D* Lite (new + compute)", times(|r| r.dstar_ms), palette::BLUE, MarkerShape::Circle),
+        ("D* Lite (new, compute, path)", times(|r| r.dstar_ms), palette::BLUE, MarkerShape::Circle),
         ("our A*", times(|r| r.astar_ms), palette::GREEN, MarkerShape::Triangle),
         ("pathfinding A*", times(|r| r.pathfinding_ms), palette::VERMILION, MarkerShape::Square),
     ];
