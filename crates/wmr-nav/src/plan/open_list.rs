@@ -137,10 +137,17 @@ impl RadixQueue {
                 return true;
             }
             let mut moving = std::mem::take(&mut self.buckets[b]);
-            // The bucket is not empty (its bit is set): the fold's start never stands. `u64::min`
+            // The bucket is not empty (its bit is set): the folds' start never stands. `u64::min`
             // is a conditional move; `Iterator::min` compared with a branch, mispredicted about
-            // once per redistribution.
-            let last = moving.iter().fold(u64::MAX, |m, e| m.min(e.key));
+            // once per redistribution. A bucket of up to 8 entries (most of the redistributions
+            // on maze512-4-0 and the floor) is read as 8, the last entry repeated, so that its
+            // minimum takes no loop whose length the branch predictor must guess.
+            let last = if moving.len() <= 8 {
+                let n = moving.len() - 1;
+                (0..8).fold(u64::MAX, |m, i| m.min(moving[i.min(n)].key))
+            } else {
+                moving.iter().fold(u64::MAX, |m, e| m.min(e.key))
+            };
             self.last = last;
             // `last`, the bit set and the buckets' address in locals: the loop's only stores are
             // the entries and the buckets' lengths, and it reads nothing else of the queue.
