@@ -1,8 +1,8 @@
 //! A replanning run: the robot moves one cell at a time along D* Lite's current path and senses
 //! the true map within [`SENSE_RADIUS`] cells; after every sensed change D* Lite replans
 //! incrementally (`move_start`, `update_cells`, `compute` and the new path) and, if asked, A*
-//! replans from scratch on the same knowledge as the oracle. The run's events (where the robot was, what it found
-//! blocked) are what the external peer replays.
+//! replans from scratch on the same knowledge as the oracle. The run's events (where the robot
+//! was, what it found blocked) are what the external peer replays.
 
 use crate::stats::same_cost;
 use std::time::Instant;

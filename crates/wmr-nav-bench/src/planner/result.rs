@@ -56,7 +56,7 @@ pub struct MapRow {
     pub cells: usize,
     /// Scenarios of the first-plan comparison (the sample and the longest).
     pub first_plan_scenarios: usize,
-    /// D* Lite, construction and first compute, summed over the scenarios (best of the
+    /// D* Lite, construction, first compute and path, summed over the scenarios (best of the
     /// repetitions each).
     pub dstar_ms: f64,
     /// Our A*, summed likewise.
@@ -110,7 +110,7 @@ pub struct LongestScenario {
     pub line: usize,
     /// Optimal length from the `.scen` file.
     pub optimal: f64,
-    /// D* Lite, construction and first compute.
+    /// D* Lite, construction, first compute and path.
     pub dstar_ms: f64,
     /// Our A*.
     pub astar_ms: f64,

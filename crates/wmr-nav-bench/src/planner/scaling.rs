@@ -2,9 +2,9 @@
 //! 32 x 32 crop, every Moving AI map (uniform costs), and building maps with the paper's band
 //! costs: the built-in floor, Willow Garage at 0.1 m and refined to 5 cm and 2.5 cm, the two
 //! 5 cm SLAM maps (basement hallways, Levine) and Levine refined to 2.5 cm. On each map D* Lite
-//! (construction and first compute), our A* and `pathfinding`'s A* plan the same seeded pairs
-//! (on a refined map: the pairs of its coarse map, moved to the refined cells), and all three
-//! costs must agree.
+//! (construction, first compute and path), our A* and `pathfinding`'s A* plan the same seeded
+//! pairs (on a refined map: the pairs of its coarse map, moved to the refined cells), and all
+//! three costs must agree.
 
 use super::cases::{self, fxhash, Coords, MapCase};
 use super::first_plan::first_plan;
@@ -35,7 +35,7 @@ pub struct ScalingRow {
     pub cells: usize,
     /// Plans timed (each planner).
     pub plans: usize,
-    /// D* Lite, construction and first compute.
+    /// D* Lite, construction, first compute and path.
     pub dstar_ms: f64,
     /// Our A*.
     pub astar_ms: f64,

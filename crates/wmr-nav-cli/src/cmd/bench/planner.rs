@@ -119,7 +119,7 @@ fn run_scaling(
         for r in &rows {
             outln!("{}", scaling_line(r));
         }
-        outln!("times: means per first plan (D* Lite: construction + compute)");
+        outln!("times: means per first plan (D* Lite: construction, compute and the path)");
     }
     if let Some(dir) = figure {
         wmr_nav_report::create_out_dir(dir)?;
