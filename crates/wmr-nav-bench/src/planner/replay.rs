@@ -30,8 +30,8 @@ pub(crate) struct Replay {
     /// first (the replans proper), and their expansions.
     pub(crate) replan_compute_s: f64,
     pub(crate) replan_exp: u64,
-    /// D* Lite's time of each replan (`move_start`, `update_cells` and `compute`; the first plan
-    /// excluded), ms.
+    /// D* Lite's time of each replan (`move_start`, `update_cells`, `compute` and the new path;
+    /// the first plan excluded), ms.
     pub(crate) dstar_replan_ms: Vec<f64>,
     /// Repeated A*'s time of each replan (the first plan excluded), ms; empty without A*.
     pub(crate) astar_replan_ms: Vec<f64>,

@@ -146,8 +146,8 @@ pub struct ReplanningRun {
     pub dstar_expansions: u64,
     /// Repeated A*'s expansions, summed.
     pub astar_expansions: u64,
-    /// D* Lite's time per replan (`move_start`, `update_cells` and `compute`; the first plan
-    /// excluded): what a robot waits for a new path after it sensed a change.
+    /// D* Lite's time per replan (`move_start`, `update_cells`, `compute` and the new path; the
+    /// first plan excluded): what a robot waits for a new path after it sensed a change.
     pub dstar_replan_ms: Latency,
     /// Repeated A*'s time per replan (the first plan excluded).
     pub astar_replan_ms: Latency,

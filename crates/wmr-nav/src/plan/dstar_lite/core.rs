@@ -270,8 +270,9 @@ impl<M: Metric, L: Layout> Core<M, L> {
     /// The path by greedy descent and its cost in `f64` cell lengths (see [`Core::sum_back`]);
     /// see `DStarLite::path`.
     pub fn path_and_cost(&self) -> Option<(Vec<usize>, f64)> {
-        let mut path = Vec::with_capacity(self.room().saturating_add(1));
-        let mut steps: Vec<f64> = Vec::with_capacity(self.room());
+        let room = self.room();
+        let mut path = Vec::with_capacity(room.saturating_add(1));
+        let mut steps: Vec<f64> = Vec::with_capacity(room);
         path.push(self.start_cell() as usize);
         self.descend(|cell, k| {
             path.push(cell as usize);

@@ -193,9 +193,9 @@ impl<M: Metric, L: Layout> Core<M, L> {
         }
     }
 
-    /// The neighbour `s` of `u` (at `(cu, ru)`) by move `k`, with value `val` and tag `tag`, may get
-    /// the lower rhs `cand`: below its value if consistent or fresh (tested by the caller), or
-    /// to be tested against its record. No test for the goal: its rhs is always 0 and a
+    /// The neighbour `s` of `u` (at `(cu, ru)`) by move `k`, with value `val` and tag `tag`, may
+    /// get the lower rhs `cand`: below its value if consistent or fresh (tested by the caller),
+    /// or to be tested against its record. No test for the goal: its rhs is always 0 and a
     /// candidate at least 1, so it is never lowered here.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
