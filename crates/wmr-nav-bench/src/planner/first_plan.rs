@@ -29,15 +29,20 @@ pub(crate) struct FirstPlan {
     pub(crate) bytes_per_cell: f64,
 }
 
-/// The fastest of `reps` (at least one) runs of `f`: its last result and the time, s.
+/// The fastest of `reps` (at least one) runs of `f`: its result and its time, s. (D* Lite's
+/// result carries the time of its compute, so that the compute time per expansion is that of the
+/// same fastest run as the first plan's total, not of whichever run came last.)
 fn time_min<T>(reps: usize, mut f: impl FnMut() -> T) -> (T, f64) {
     let mut best = f64::INFINITY;
     let mut out = None;
     for _ in 0..reps.max(1) {
         let t = Instant::now();
         let r = f();
-        best = best.min(t.elapsed().as_secs_f64());
-        out = Some(r);
+        let dt = t.elapsed().as_secs_f64();
+        if dt < best {
+            best = dt;
+            out = Some(r);
+        }
     }
     (out.expect("at least one repetition"), best)
 }
@@ -118,5 +123,27 @@ fn bytes_per_cell(costs: &CostMap, s: usize, g: usize) -> f64 {
     match memory {
         Some(m) => (m.peak_bytes + costs.heap_bytes()) as f64 / costs.len() as f64,
         None => f64::NAN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::time_min;
+    use std::time::Duration;
+
+    /// The result given is the fastest run's, not the last one's: of three runs, the second
+    /// sleeps for none of the 50 ms the others sleep for.
+    #[test]
+    fn the_fastest_run_gives_the_result() {
+        let mut run = 0;
+        let (r, _) = time_min(3, || {
+            run += 1;
+            if run != 2 {
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            run
+        });
+        assert_eq!(r, 2);
+        assert_eq!(run, 3);
     }
 }
