@@ -12,7 +12,10 @@
 //! moves one cell at a time along the current path, senses the true map within 10 cells and
 //! replans after every change), the time and expansions of the replans' `compute` only. With
 //! `PLAN_PROFILE_ASTAR=1` as well, A* plans from scratch after every replan, as the benchmark's
-//! oracle does (its memory traffic between two computes is then that of the benchmark).
+//! oracle does (its memory traffic between two computes is then that of the benchmark). With
+//! `PLAN_PROFILE_WORST=1` as well, every replan is also run from scratch (a clone of the planner,
+//! reset to the robot's cell) and A* searches from the robot and from the goal, and the largest
+//! replans are printed with those.
 
 use std::time::Instant;
 use wmr_nav::cost::{CostMap, CostParams};
@@ -100,6 +103,8 @@ fn replanning(truth: &CostMap, pairs: &[(usize, usize)]) {
     let (w, h) = (truth.width() as i64, truth.height() as i64);
     let (mut t_compute, mut exp, mut replans, mut steps) = (0.0, 0u64, 0u64, 0u64);
     let (mut pushes, mut pops, mut updates) = (0u64, 0u64, 0u64);
+    let worst = std::env::var_os("PLAN_PROFILE_WORST").is_some();
+    let mut log: Vec<Replan> = Vec::new();
     for &(s, g) in pairs {
         let known = CostMap::from_blocked(truth.width(), truth.height(), &vec![false; truth.len()]);
         let mut p = DStarLite::new(known, s, g).unwrap();
@@ -125,7 +130,31 @@ fn replanning(truth: &CostMap, pairs: &[(usize, usize)]) {
                 p.move_start(robot).unwrap();
                 p.update_cells(&changes).unwrap();
                 let before = *p.stats();
+                let scratch = worst.then(|| {
+                    let mut q = p.clone();
+                    q.reset(robot, g).unwrap();
+                    q
+                });
                 p.compute();
+                if let Some(mut q) = scratch.filter(|_| !first) {
+                    let b = *q.stats();
+                    q.compute();
+                    let st = p.stats();
+                    let t = Instant::now();
+                    let fwd = wmr_nav::plan::astar(p.costs(), robot, g).unwrap().expansions;
+                    let t_fwd = t.elapsed().as_secs_f64() * 1e3;
+                    let bwd = wmr_nav::plan::astar(p.costs(), g, robot).unwrap().expansions;
+                    log.push(Replan {
+                        ms: (st.total_compute - before.total_compute).as_secs_f64() * 1e3,
+                        expansions: st.expansions - before.expansions,
+                        updates: st.vertex_updates - before.vertex_updates,
+                        scratch_ms: (q.stats().total_compute - b.total_compute).as_secs_f64() * 1e3,
+                        scratch_expansions: q.stats().expansions - b.expansions,
+                        astar_ms: t_fwd,
+                        astar_forward: fwd,
+                        astar_backward: bwd,
+                    });
+                }
                 if !first {
                     let st = p.stats();
                     t_compute += (st.total_compute - before.total_compute).as_secs_f64();
@@ -159,6 +188,49 @@ fn replanning(truth: &CostMap, pairs: &[(usize, usize)]) {
         t_compute * 1e9 / exp.max(1) as f64,
     );
     print_per_expansion(exp, pushes, pops, updates);
+    if worst {
+        print_worst(&mut log);
+    }
+}
+
+/// One replan of `PLAN_PROFILE_WORST`: D* Lite's incremental compute, D* Lite from scratch on
+/// the same knowledge, and A* on it from the robot (forward, timed) and from the goal.
+struct Replan {
+    ms: f64,
+    expansions: u64,
+    updates: u64,
+    scratch_ms: f64,
+    scratch_expansions: u64,
+    astar_ms: f64,
+    astar_forward: u64,
+    astar_backward: u64,
+}
+
+/// The twelve largest replans, and the sums over all of them.
+fn print_worst(log: &mut [Replan]) {
+    log.sort_by_key(|r| std::cmp::Reverse(r.expansions + r.updates));
+    println!("largest replans (by expansions plus rhs updates): D* Lite incremental (ms, expansions, rhs updates) | D* Lite from scratch (ms, expansions) | A* (ms, expansions from the robot; expansions from the goal)");
+    for r in log.iter().take(12) {
+        println!(
+            "{:8.3} {:8} {:8} | {:8.3} {:8} | {:8.3} {:8} {:8}",
+            r.ms,
+            r.expansions,
+            r.updates,
+            r.scratch_ms,
+            r.scratch_expansions,
+            r.astar_ms,
+            r.astar_forward,
+            r.astar_backward
+        );
+    }
+    let sum = |f: fn(&Replan) -> f64| log.iter().map(f).sum::<f64>();
+    println!(
+        "{} replans: incremental {:.1} ms, from scratch {:.1} ms, A* {:.1} ms",
+        log.len(),
+        sum(|r| r.ms),
+        sum(|r| r.scratch_ms),
+        sum(|r| r.astar_ms)
+    );
 }
 
 /// The open-list and vertex-update counts per expansion.
