@@ -36,7 +36,7 @@ mod world;
 mod tests;
 
 pub use peer::PeerCommand;
-pub use result::{Latency, LongestScenario, MapRow, PeerRow, PlannerReport, ReplanningRun};
+pub use result::{LongestScenario, MapRow, PeerRow, PlannerReport, ReplanningRun, Spread};
 pub use scaling::{scaling, ScalingRow};
 pub use world::Setup;
 
@@ -359,8 +359,10 @@ fn replanning_run(line: usize, r: &replay::Replay) -> ReplanningRun {
         ns_per_expansion: ratio(r.replan_compute_s * 1e9, r.replan_exp as f64),
         dstar_expansions: r.dstar_exp,
         astar_expansions: r.astar_exp,
-        dstar_replan_ms: Latency::of(&r.dstar_replan_ms),
-        astar_replan_ms: Latency::of(&r.astar_replan_ms),
+        dstar_replan_ms: Spread::of(&r.dstar_replan_ms),
+        astar_replan_ms: Spread::of(&r.astar_replan_ms),
+        dstar_replan_expansions: Spread::of(&r.dstar_replan_exp),
+        astar_replan_expansions: Spread::of(&r.astar_replan_exp),
         time_ratio: ratio(r.dstar_s, r.astar_s),
         expansion_ratio: ratio(r.dstar_exp as f64, r.astar_exp as f64),
         cost_disagreements: r.disagreements,

@@ -35,6 +35,10 @@ pub(crate) struct Replay {
     pub(crate) dstar_replan_ms: Vec<f64>,
     /// Repeated A*'s time of each replan (the first plan excluded), ms; empty without A*.
     pub(crate) astar_replan_ms: Vec<f64>,
+    /// D* Lite's and repeated A*'s expansions of each replan (the first plan excluded; A*'s
+    /// empty without A*): the work behind the times, the same on every machine.
+    pub(crate) dstar_replan_exp: Vec<f64>,
+    pub(crate) astar_replan_exp: Vec<f64>,
     pub(crate) astar_s: f64,
     pub(crate) dstar_exp: u64,
     pub(crate) astar_exp: u64,
@@ -141,6 +145,7 @@ fn replan(
     res.dstar_exp += exp;
     if res.replans > 0 {
         res.dstar_replan_ms.push(dt * 1e3);
+        res.dstar_replan_exp.push(exp as f64);
         res.replan_exp += exp;
         res.replan_compute_s +=
             (planner.stats().total_compute - before.total_compute).as_secs_f64();
@@ -154,6 +159,7 @@ fn replan(
         res.astar_s += dt;
         if res.replans > 1 {
             res.astar_replan_ms.push(dt * 1e3);
+            res.astar_replan_exp.push(a.expansions as f64);
         }
         res.astar_exp += a.expansions;
         if !same_cost(d_cost, a.found.as_ref().map(|(_, c)| *c)) {

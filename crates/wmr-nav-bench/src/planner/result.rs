@@ -148,9 +148,14 @@ pub struct ReplanningRun {
     pub astar_expansions: u64,
     /// D* Lite's time per replan (`move_start`, `update_cells`, `compute` and the new path; the
     /// first plan excluded): what a robot waits for a new path after it sensed a change.
-    pub dstar_replan_ms: Latency,
+    pub dstar_replan_ms: Spread,
     /// Repeated A*'s time per replan (the first plan excluded).
-    pub astar_replan_ms: Latency,
+    pub astar_replan_ms: Spread,
+    /// D* Lite's expansions per replan (the first plan excluded): the work behind
+    /// `dstar_replan_ms`, which does not depend on the machine.
+    pub dstar_replan_expansions: Spread,
+    /// Repeated A*'s expansions per replan (the first plan excluded).
+    pub astar_replan_expansions: Spread,
     /// `dstar_ms / astar_ms`.
     pub time_ratio: f64,
     /// `dstar_expansions / astar_expansions`.
@@ -159,25 +164,26 @@ pub struct ReplanningRun {
     pub cost_disagreements: usize,
 }
 
-/// The distribution of the times of a run's replans, ms (NaN when there was no replan).
+/// The distribution of one quantity over a run's replans: their times (ms) or their expansions
+/// (NaN when there was no replan).
 #[derive(Debug, Clone, Copy, Serialize)]
-pub struct Latency {
+pub struct Spread {
     /// Median.
     pub median: f64,
-    /// 95th percentile (nearest rank: the smallest time with at least 95 % of the replans at or
+    /// 95th percentile (nearest rank: the smallest value with at least 95 % of the replans at or
     /// below it).
     pub p95: f64,
-    /// The longest.
+    /// The largest.
     pub max: f64,
 }
 
-impl Latency {
-    /// The distribution of `ms`.
-    pub(crate) fn of(ms: &[f64]) -> Self {
+impl Spread {
+    /// The distribution of `values`.
+    pub(crate) fn of(values: &[f64]) -> Self {
         Self {
-            median: crate::sweep::stats::median(ms),
-            p95: crate::sweep::stats::p95(ms),
-            max: ms.iter().copied().fold(f64::NAN, f64::max),
+            median: crate::sweep::stats::median(values),
+            p95: crate::sweep::stats::p95(values),
+            max: values.iter().copied().fold(f64::NAN, f64::max),
         }
     }
 }
@@ -218,15 +224,15 @@ pub struct PeerRow {
 
 #[cfg(test)]
 mod tests {
-    use super::Latency;
+    use super::Spread;
 
     #[test]
     fn latency_by_hand() {
-        let l = Latency::of(&[3.0, 1.0, 2.0, 10.0]);
+        let l = Spread::of(&[3.0, 1.0, 2.0, 10.0]);
         assert_eq!((l.median, l.p95, l.max), (2.5, 10.0, 10.0));
-        let l = Latency::of(&(1..=100).map(f64::from).collect::<Vec<_>>());
+        let l = Spread::of(&(1..=100).map(f64::from).collect::<Vec<_>>());
         assert_eq!((l.median, l.p95, l.max), (50.5, 95.0, 100.0));
-        let l = Latency::of(&[]);
+        let l = Spread::of(&[]);
         assert!(l.median.is_nan() && l.p95.is_nan() && l.max.is_nan());
     }
 }

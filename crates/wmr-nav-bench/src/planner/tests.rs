@@ -207,10 +207,12 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
         [
             "astar_expansions",
             "astar_ms",
+            "astar_replan_expansions",
             "astar_replan_ms",
             "cost_disagreements",
             "dstar_expansions",
             "dstar_ms",
+            "dstar_replan_expansions",
             "dstar_replan_ms",
             "expansion_ratio",
             "ns_per_expansion",
@@ -233,7 +235,19 @@ fn the_report_serialises_with_the_fields_of_the_json_output() {
         {
             assert!(lat.median <= lat.p95 && lat.p95 <= lat.max && lat.max <= total, "{lat:?}");
         }
+        // Their expansions: ordered, whole numbers, and within the run's total.
+        for (exp, total) in [
+            (run.dstar_replan_expansions, run.dstar_expansions),
+            (run.astar_replan_expansions, run.astar_expansions),
+        ] {
+            assert!(exp.median <= exp.p95 && exp.p95 <= exp.max, "{exp:?}");
+            assert!(exp.max.fract() == 0.0 && exp.max <= total as f64, "{exp:?} of {total}");
+        }
     }
+    assert_eq!(
+        keys(&v["maps"][0]["navigation_known_map"]["dstar_replan_expansions"]),
+        ["max", "median", "p95"]
+    );
     assert_eq!(
         keys(&v["maps"][0]["longest"]),
         [

@@ -270,8 +270,9 @@ fn print_summary(r: &PlannerReport) -> anyhow::Result<()> {
             .max_by(|a, b| a.1.dstar_replan_ms.p95.total_cmp(&b.1.dstar_replan_ms.p95));
         if let Some((m, run)) = worst {
             let (d, a) = (run.dstar_replan_ms, run.astar_replan_ms);
+            let (de, ae) = (run.dstar_replan_expansions.max, run.astar_replan_expansions.max);
             outln!(
-                "time per replan ({setup}), slowest run ({}, {} replans): D* Lite median {:.3} ms, p95 {:.3}, max {:.3}; repeated A* median {:.3}, p95 {:.3}, max {:.3}",
+                "time per replan ({setup}), slowest run ({}, {} replans): D* Lite median {:.3} ms, p95 {:.3}, max {:.3}; repeated A* median {:.3}, p95 {:.3}, max {:.3}; largest replan: D* Lite {de:.0} expansions, A* {ae:.0}",
                 m.map, run.replans.saturating_sub(1), d.median, d.p95, d.max, a.median, a.p95, a.max
             );
         }
