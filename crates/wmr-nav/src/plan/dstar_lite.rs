@@ -57,6 +57,14 @@
 //!   octile distance from the last synchronised start, and when it passes [`KM_REKEY`] every key in
 //!   the open list is recomputed with `km = 0` (O(open list)). So `km` stays small (and, in
 //!   `f64`, its rounding error far below the margin above), whatever the number of moves.
+//! - **Restarts.** An incremental compute that raises (expands underconsistent) more than a
+//!   quarter of the cells whose g is finite, and at least [`DStarLite::set_restart_floor`]'s
+//!   number (1024 by default), is abandoned for a search from scratch from the current start.
+//!   When a robot navigating a maze under the freespace assumption finds the corridor ahead
+//!   closed, the repair can cost six to seven times a search from scratch: it raises most of
+//!   the tree and lowers it again, and a raised cell costs about five expansions of a search
+//!   from scratch. The limit counts operations, not time, so the plans do not depend on the
+//!   machine.
 //! - **Blocked start or goal.** A lethal cell has no moves in or out. `compute` then reports no path
 //!   at once and leaves the pending work in the open list for when the cell is freed.
 //!
@@ -276,8 +284,21 @@ impl DStarLite {
     /// ComputeShortestPath: brings the g values up to date for the current start, goal and costs.
     /// Returns whether a path exists. Does no work (and returns false) while the start or the goal
     /// is blocked.
+    ///
+    /// An incremental compute that raises (expands underconsistent) more than a quarter of the
+    /// cells whose g is finite, and at least [`DStarLite::set_restart_floor`]'s number, is
+    /// abandoned for a search from scratch from the current start ([`PlanStats::restarts`]):
+    /// such a repair has spent about what a search from scratch costs with as much again to
+    /// come (a raised cell costs about five expansions of a search from scratch). The result is
+    /// the same shortest path cost either way.
     pub fn compute(&mut self) -> bool {
         with_core!(&mut self.inner, p => p.compute())
+    }
+
+    /// Sets the least number of cells an incremental compute must raise before it may restart
+    /// from scratch (see [`DStarLite::compute`]; 1024 by default, `u64::MAX` never restarts).
+    pub fn set_restart_floor(&mut self, cells: u64) {
+        with_core!(&mut self.inner, p => p.restart_floor = cells);
     }
 
     /// Brings the search up to date ([`DStarLite::compute`]) and returns the path with its cost

@@ -68,6 +68,9 @@ pub struct PlanStats {
     pub heap_pops: u64,
     /// Vertices whose rhs value was recomputed or lowered (UpdateVertex calls that changed state).
     pub vertex_updates: u64,
+    /// Incremental computes abandoned for a search from scratch, having raised more than a
+    /// quarter of the cells whose g was finite (see [`DStarLite::compute`]).
+    pub restarts: u64,
     /// Cells whose level actually changed through [`DStarLite::update_cells`].
     pub cells_changed: u64,
     /// Wall-clock time of the last [`DStarLite::compute`].

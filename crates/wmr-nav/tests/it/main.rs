@@ -19,6 +19,7 @@ mod planner_fixed_point;
 mod planner_props;
 mod planner_random;
 mod planner_regressions;
+mod planner_restart;
 mod scen_movingai;
 mod sense_raycast;
 mod sense_sensor;

@@ -131,13 +131,15 @@ fn diagonal_sides(costs: &CostMap, path: &[usize]) -> Vec<usize> {
     out
 }
 
-fn run_case(seed: u64, steps: usize) {
+fn run_case(seed: u64, steps: usize, restart_floor: Option<u64>) -> u64 {
     let mut rng = Rng::new(seed);
     let map = random_map(&mut rng);
-    run_on(map, rng, seed, steps);
+    run_on(map, rng, seed, steps, restart_floor)
 }
 
-fn run_on(map: CostMap, mut rng: Rng, seed: u64, steps: usize) {
+/// One seeded sequence of changes and moves on `map`, with the planner's restart floor if given
+/// (see `DStarLite::set_restart_floor`); the planner's restarts.
+fn run_on(map: CostMap, mut rng: Rng, seed: u64, steps: usize, restart_floor: Option<u64>) -> u64 {
     let n = map.len();
     let mut start = rng.below(n);
     let goal = rng.below(n);
@@ -150,6 +152,9 @@ fn run_on(map: CostMap, mut rng: Rng, seed: u64, steps: usize) {
         map.set_level(goal, 0);
     }
     let mut p = DStarLite::new(map, start, goal).unwrap();
+    if let Some(floor) = restart_floor {
+        p.set_restart_floor(floor);
+    }
     let mut path = check(&mut p, &format!("seed {seed} initial"));
     for step in 0..steps {
         let ctx = format!("seed {seed} step {step}");
@@ -204,13 +209,23 @@ fn run_on(map: CostMap, mut rng: Rng, seed: u64, steps: usize) {
         path = check(&mut p, &ctx);
     }
     check(&mut p, &format!("seed {seed} final"));
+    p.stats().restarts
 }
 
 #[test]
 fn dstar_lite_matches_astar_after_random_changes() {
     for seed in 0..400 {
-        run_case(seed, 40);
+        run_case(seed, 40, None);
     }
+}
+
+/// The same sequences with no floor to the restarts from scratch (an incremental compute that
+/// raises more than a quarter of the settled cells starts again), so that they happen on these
+/// small maps too: restarted or not, every replan matches A*.
+#[test]
+fn dstar_lite_matches_astar_after_random_changes_with_restarts() {
+    let restarts: u64 = (0..400).map(|seed| run_case(seed, 40, Some(0))).sum();
+    assert!(restarts > 0, "no compute restarted: the test tests nothing");
 }
 
 /// The same on maps wide enough for the planner's strip layout (2048 cells and more; see
@@ -222,7 +237,7 @@ fn dstar_lite_matches_astar_after_random_changes_on_wide_maps() {
         let mut rng = Rng::new(1000 + seed);
         let (w, h) = (2048 + rng.below(150), 3 + rng.below(10));
         let map = random_map_of(&mut rng, w, h);
-        run_on(map, rng, seed, 40);
+        run_on(map, rng, seed, 40, None);
     }
 }
 

@@ -18,6 +18,14 @@ pub(super) struct Record<M: Metric> {
     pub key: M::Key,
 }
 
+/// An incremental compute that raises more than this fraction of the cells whose g is finite
+/// (see [`Core::raise_limit`]) is abandoned for a search from scratch.
+const RAISED_FRACTION: u64 = 4;
+
+/// The default least number of raised cells at which a compute is abandoned (see
+/// `DStarLite::set_restart_floor`): on small trees a repair is always cheap.
+pub(crate) const RESTART_FLOOR: u64 = 1024;
+
 /// D* Lite on one arithmetic, in one layout of its tables.
 #[derive(Debug, Clone)]
 pub(crate) struct Core<M: Metric, L: Layout> {
@@ -56,6 +64,14 @@ pub(crate) struct Core<M: Metric, L: Layout> {
     /// was expanded never becomes fresh again). While it holds and the keys are not stale, a
     /// fresh cell's key is not recomputed when it comes up.
     pub exact_fresh: bool,
+    /// Whether the next compute is a search from scratch (a new planner, a reset or a
+    /// restart), which is never abandoned.
+    pub from_scratch: bool,
+    /// Cells whose g is finite: expanded from fresh and not raised since (a record's
+    /// overconsistent expansion lowers a finite g and leaves the count).
+    pub settled: u64,
+    /// The least number of raised cells at which an incremental compute is abandoned.
+    pub restart_floor: u64,
     pub stats: PlanStats,
 }
 
@@ -84,6 +100,9 @@ impl<M: Metric, L: Layout> Core<M, L> {
             pending: true,
             stale_keys: false,
             exact_fresh: true,
+            from_scratch: true,
+            settled: 0,
+            restart_floor: RESTART_FLOOR,
             stats: PlanStats::default(),
         };
         p.init(start, goal);
@@ -98,6 +117,34 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.open.clear();
         self.open_count = 0;
         self.init(start, goal);
+    }
+
+    /// Abandons the search state for a search from scratch from the current start on the current
+    /// costs (an incremental repair past [`Core::raise_limit`]).
+    pub fn restart(&mut self) {
+        let (start, goal) = (self.start_cell(), self.goal_cell());
+        self.stats.restarts += 1;
+        self.reset(start, goal);
+    }
+
+    /// The underconsistent expansions (cells raised) an incremental compute may do before it is
+    /// abandoned for a search from scratch: a quarter of the cells whose g is finite, at least
+    /// [`Core::restart_floor`]; none for a search from scratch.
+    ///
+    /// A raised cell costs its raise, the rhs recomputations of the neighbours that depended on
+    /// it (3.25 per expansion in replanning) and, mostly, its lowering again: about five
+    /// expansions of a search from scratch (275 against 50-60 ns each, measured). A repair that
+    /// has raised a quarter of the tree has so spent about what a search from scratch over the
+    /// tree costs, with as much again to come. When the robot finds the corridor ahead closed in
+    /// a maze explored under the freespace assumption, such repairs cost 6-7 times a search
+    /// from scratch (docs/planner-performance.md, seventh round); a repair below the limit runs
+    /// as before. The count is of operations, not of time, so that the plans do not depend on
+    /// the machine's speed.
+    pub fn raise_limit(&self) -> u64 {
+        if self.from_scratch {
+            return u64::MAX;
+        }
+        (self.settled / RAISED_FRACTION).max(self.restart_floor)
     }
 
     /// The vertex (the index in the layout) of cost-map cell `i`.
@@ -127,6 +174,8 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.pending = true;
         self.stale_keys = false;
         self.exact_fresh = true;
+        self.from_scratch = true;
+        self.settled = 0;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let (c, r) = self.grid.coords(goal);
         self.set_rhs(self.goal, c, r, M::ZERO);

@@ -49,6 +49,10 @@ impl<M: Metric, L: Layout> Core<M, L> {
         }
         let start = self.start;
         let mut tally = Tally::default();
+        // The cells this compute may raise before it starts again from scratch (checked on the
+        // underconsistent expansions only, which a search from scratch never has).
+        let mut raise_limit = self.raise_limit();
+        self.from_scratch = false;
         // The start's key when consistent: g(start) only changes when the start is expanded.
         let mut start_key = M::start_key(self.g_of(start), self.km);
         while let Some((key, u)) = self.open.pop_min() {
@@ -110,11 +114,19 @@ impl<M: Metric, L: Layout> Core<M, L> {
                     continue;
                 }
             }
-            tally.expansions += 1;
             if rec.g > rec.rhs {
+                tally.expansions += 1;
+                tally.records += 1;
                 self.free_record(u, tag, rec.rhs);
                 self.expand_overconsistent(u, cu, ru, rec.rhs, &mut tally);
             } else {
+                if tally.raised >= raise_limit {
+                    self.restart_compute(&mut tally, &mut raise_limit, &mut start_key);
+                    continue;
+                }
+                tally.expansions += 1;
+                tally.records += 1;
+                tally.raised += 1;
                 self.exact_fresh = false;
                 self.expand_underconsistent(u, tag, cu, ru, rec.g, rec.rhs);
             }
@@ -122,6 +134,9 @@ impl<M: Metric, L: Layout> Core<M, L> {
                 start_key = M::start_key(self.g_of(start), self.km);
             }
         }
+        // Fresh expansions settle a cell, underconsistent ones raise one.
+        self.settled =
+            (self.settled + (tally.expansions - tally.records)).saturating_sub(tally.raised);
         self.stats.expansions += tally.expansions;
         self.stats.heap_pops += tally.pops;
         self.stats.heap_pushes += tally.pushes;
@@ -130,6 +145,30 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.found = gs < M::INF && gs == self.rhs(start);
         self.finish(t0);
         self.found
+    }
+
+    /// Abandons this incremental compute for a search from scratch ([`Core::restart`]), which
+    /// the rest of the compute runs with no limit. The expansions done so far stay counted; the
+    /// tree they repaired is gone.
+    #[cold]
+    fn restart_compute(
+        &mut self,
+        tally: &mut Tally,
+        raise_limit: &mut u64,
+        start_key: &mut M::Key,
+    ) {
+        self.stats.expansions += tally.expansions;
+        *tally = Tally {
+            pops: tally.pops,
+            pushes: tally.pushes,
+            updates: tally.updates,
+            ..Tally::default()
+        };
+        self.restart();
+        self.pending = false;
+        self.from_scratch = false;
+        *raise_limit = u64::MAX;
+        *start_key = M::start_key(M::INF, self.km);
     }
 
     fn finish(&mut self, t0: Instant) {
@@ -478,6 +517,9 @@ impl<M: Metric, L: Layout> Core<M, L> {
 #[derive(Default)]
 struct Tally {
     expansions: u64,
+    /// Expansions of recorded cells (a finite g), and of those the underconsistent ones.
+    records: u64,
+    raised: u64,
     pops: u64,
     pushes: u64,
     updates: u64,
