@@ -227,7 +227,7 @@ mod tests {
     use super::Spread;
 
     #[test]
-    fn latency_by_hand() {
+    fn spread_by_hand() {
         let l = Spread::of(&[3.0, 1.0, 2.0, 10.0]);
         assert_eq!((l.median, l.p95, l.max), (2.5, 10.0, 10.0));
         let l = Spread::of(&(1..=100).map(f64::from).collect::<Vec<_>>());

@@ -24,7 +24,7 @@ const RAISED_FRACTION: u64 = 4;
 
 /// The default least number of raised cells at which a compute is abandoned (see
 /// `DStarLite::set_restart_floor`): on small trees a repair is always cheap.
-pub(crate) const RESTART_FLOOR: u64 = 1024;
+const RESTART_FLOOR: u64 = 1024;
 
 /// D* Lite on one arithmetic, in one layout of its tables.
 #[derive(Debug, Clone)]
@@ -64,9 +64,6 @@ pub(crate) struct Core<M: Metric, L: Layout> {
     /// was expanded never becomes fresh again). While it holds and the keys are not stale, a
     /// fresh cell's key is not recomputed when it comes up.
     pub exact_fresh: bool,
-    /// Whether the next compute is a search from scratch (a new planner, a reset or a
-    /// restart), which is never abandoned.
-    pub from_scratch: bool,
     /// Cells whose g is finite: expanded from fresh and not raised since (a record's
     /// overconsistent expansion lowers a finite g and leaves the count).
     pub settled: u64,
@@ -100,7 +97,6 @@ impl<M: Metric, L: Layout> Core<M, L> {
             pending: true,
             stale_keys: false,
             exact_fresh: true,
-            from_scratch: true,
             settled: 0,
             restart_floor: RESTART_FLOOR,
             stats: PlanStats::default(),
@@ -129,7 +125,8 @@ impl<M: Metric, L: Layout> Core<M, L> {
 
     /// The underconsistent expansions (cells raised) an incremental compute may do before it is
     /// abandoned for a search from scratch: a quarter of the cells whose g is finite, at least
-    /// [`Core::restart_floor`]; none for a search from scratch.
+    /// [`Core::restart_floor`]. (A search from scratch raises no cell: with no finite g there is
+    /// no record, and only a record can be underconsistent.)
     ///
     /// A raised cell costs its raise, the rhs recomputations of the neighbours that depended on
     /// it (3.25 per expansion in replanning) and, mostly, its lowering again: about five
@@ -141,9 +138,6 @@ impl<M: Metric, L: Layout> Core<M, L> {
     /// as before. The count is of operations, not of time, so that the plans do not depend on
     /// the machine's speed.
     pub fn raise_limit(&self) -> u64 {
-        if self.from_scratch {
-            return u64::MAX;
-        }
         (self.settled / RAISED_FRACTION).max(self.restart_floor)
     }
 
@@ -174,7 +168,6 @@ impl<M: Metric, L: Layout> Core<M, L> {
         self.pending = true;
         self.stale_keys = false;
         self.exact_fresh = true;
-        self.from_scratch = true;
         self.settled = 0;
         // rhs(goal) = 0, g(goal) = inf: the goal is the only inconsistent vertex.
         let (c, r) = self.grid.coords(goal);

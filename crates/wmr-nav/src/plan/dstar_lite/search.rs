@@ -52,7 +52,6 @@ impl<M: Metric, L: Layout> Core<M, L> {
         // The cells this compute may raise before it starts again from scratch (checked on the
         // underconsistent expansions only, which a search from scratch never has).
         let mut raise_limit = self.raise_limit();
-        self.from_scratch = false;
         // The start's key when consistent: g(start) only changes when the start is expanded.
         let mut start_key = M::start_key(self.g_of(start), self.km);
         while let Some((key, u)) = self.open.pop_min() {
@@ -148,7 +147,7 @@ impl<M: Metric, L: Layout> Core<M, L> {
     }
 
     /// Abandons this incremental compute for a search from scratch ([`Core::restart`]), which
-    /// the rest of the compute runs with no limit. The expansions done so far stay counted; the
+    /// the rest of the compute runs with no limit (at most one restart per compute). The expansions done so far stay counted; the
     /// tree they repaired is gone.
     #[cold]
     fn restart_compute(
@@ -166,7 +165,6 @@ impl<M: Metric, L: Layout> Core<M, L> {
         };
         self.restart();
         self.pending = false;
-        self.from_scratch = false;
         *raise_limit = u64::MAX;
         *start_key = M::start_key(M::INF, self.km);
     }
